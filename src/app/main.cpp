@@ -1,0 +1,97 @@
+// capsim command line: run, check, config-doc.
+#include <boost/program_options.hpp>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+#include "app/run_command.hpp"
+#include "capsim/version.hpp"
+#include "common/error.hpp"
+#include "config/scene_config.hpp"
+#include "scene/scene.hpp"
+
+namespace po = boost::program_options;
+using namespace capsim;
+
+namespace {
+
+const char* kUsage =
+    "usage: capsim <command> [options]\n"
+    "commands:\n"
+    "  run [SCENE] [--set k=v]... -o OUTDIR [--threads N] [--quiet]   compress a capsule\n"
+    "  check [SCENE] [--set k=v]...       validate a scene and print its particle counts\n"
+    "  config-doc                         print the scene key reference (docs/config.md)\n"
+    "  --version\n"
+    "Without SCENE the built-in defaults are used (the paper's validation scene).\n";
+
+po::variables_map parse(int argc, char** argv, po::options_description& opts) {
+  po::positional_options_description pos;
+  pos.add("scene", 1);
+  po::variables_map vm;
+  po::store(po::command_line_parser(argc, argv).options(opts).positional(pos).run(), vm);
+  po::notify(vm);
+  return vm;
+}
+
+int cmd_run(int argc, char** argv) {
+  RunOptions o;
+  po::options_description opts("run options");
+  opts.add_options()("scene", po::value(&o.scene), "scene file (INI)")(
+      "set", po::value(&o.overrides)->composing(), "override a key: section.key=value")(
+      "output,o", po::value(&o.output_dir)->required(), "output directory")(
+      "threads", po::value(&o.threads)->default_value(1), "OpenMP threads")("quiet,q", po::bool_switch(&o.quiet),
+                                                                            "no progress output");
+  parse(argc, argv, opts);
+  if (o.threads < 1) throw Error("--threads " + std::to_string(o.threads) + ": expected a whole number >= 1");
+  return run_scene(o);
+}
+
+int cmd_check(int argc, char** argv) {
+  std::string scene;
+  std::vector<std::string> sets;
+  po::options_description opts("check options");
+  opts.add_options()("scene", po::value(&scene), "scene file")("set", po::value(&sets)->composing(), "override");
+  parse(argc, argv, opts);
+  const SceneConfig c = load_scene_file(scene, sets);
+  const Scene s = build_scene(c);
+  std::printf("scene ok: %s\nfluid %u, shell %u, plate %u particles, %zu bonds\nkb = %.6g N/m, h = %.6g m, "
+              "sigma = %.6g m, alpha = %.6g, fluid mass = %.6g kg\n\n%s",
+              c.name.c_str(), s.particles.fluid.size(), s.particles.shell.size(),
+              s.particles.lower_plate.size() + s.particles.upper_plate.size(), s.bonds.size(), c.shell.kb(),
+              c.support_radius(), c.sigma(), c.alpha(), s.fluid_particle_mass, c.resolved_ini.c_str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fputs(kUsage, stderr);
+    return 2;
+  }
+  const std::string cmd = argv[1];
+  try {
+    if (cmd == "run") return cmd_run(argc - 1, argv + 1);
+    if (cmd == "check") return cmd_check(argc - 1, argv + 1);
+    if (cmd == "config-doc") {
+      std::fputs(config_reference_markdown().c_str(), stdout);
+      return 0;
+    }
+    if (cmd == "--version") {
+      std::printf("capsim %s\n", kVersion);
+      return 0;
+    }
+    if (cmd == "--help" || cmd == "-h" || cmd == "help") {
+      std::fputs(kUsage, stdout);
+      return 0;
+    }
+    std::fprintf(stderr, "capsim: unknown command '%s'\n%s", cmd.c_str(), kUsage);
+    return 2;
+  } catch (const po::error& e) {
+    std::fprintf(stderr, "capsim %s: %s\n%s", cmd.c_str(), e.what(), kUsage);
+    return 2;
+  } catch (const Error& e) {
+    std::fprintf(stderr, "capsim: error: %s\n", e.what());
+    return 2;
+  }
+}

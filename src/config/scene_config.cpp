@@ -1,0 +1,207 @@
+#include "config/scene_config.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "common/error.hpp"
+
+namespace capsim {
+
+double spring_constant_from_modulus(double youngs_modulus, double thickness, int layers) {
+  return 6.0 * youngs_modulus * thickness / (3.0 * layers * std::sqrt(3.0));
+}
+
+double ShellParams::kb() const {
+  // Without E or kb the validation value of the paper is used (Eq. 13 with E = 4.85 MPa).
+  return spring_constant ? *spring_constant : 4.67;
+}
+
+double SceneConfig::alpha() const {
+  if (fluid.alpha) return *fluid.alpha;
+  return 8.0 * kinematic_viscosity() / (support_radius() * fluid.sound_speed);
+}
+
+namespace {
+
+void read_geometry(KeyReader& r, SceneConfig& c) {
+  c.capsule.outer_diameter = r.number("capsule.outer_diameter", 31e-6, "m", Range::positive(),
+                                      "Outer diameter of the shell (paper: 31 um).");
+  c.capsule.inner_diameter = r.number("capsule.inner_diameter", 26e-6, "m", Range::positive(),
+                                      "Inner diameter of the shell = diameter of the liquid core (paper: 26 um).");
+  c.lattice.spacing = r.number("lattice.spacing", 1.07e-6, "m", Range::positive(),
+                               "Simple-cubic lattice spacing dL of shell and fluid sites. The default puts the shell "
+                               "and fluid counts within 6 % of the paper's 5604 and 5731 (paper/DEVIATIONS.md).");
+}
+
+void read_fluid(KeyReader& r, SceneConfig& c) {
+  auto& f = c.fluid;
+  f.enabled = r.boolean("fluid.enabled", true, "Fill the core with SPH fluid; false gives the empty shell "
+                                               "(no SPH work at all).");
+  f.rest_density = r.number("fluid.rest_density", 900.0, "kg/m^3", Range::positive(), "Reference density rho0.");
+  f.sound_speed = r.number("fluid.sound_speed", 1.1, "m/s", Range::positive(),
+                           "Reference speed of sound c0 of the Tait EOS (B = c0^2 rho0 / 7).");
+  f.dynamic_viscosity = r.number("fluid.dynamic_viscosity", 1e-3, "Pa s", Range::non_negative(),
+                                 "Dynamic viscosity mu; the kinematic viscosity is nu = mu / rho0.");
+  f.support_ratio = r.number("fluid.support_ratio", 1.1, "1 (ratio to lattice.spacing)", Range::positive(),
+                             "Lucy kernel support radius h / dL (LAMMPS semantics: W = 0 for r >= h).");
+  f.viscosity_b = r.number("fluid.viscosity_b", 0.01, "1", Range::positive(), "b of Eq. 4 (singularity guard).");
+  f.alpha = r.optional_number("fluid.alpha", "1", Range::non_negative(), "8 nu / (h c0) (Eq. 5)",
+                              "Artificial viscosity alpha of Eq. 4.");
+}
+
+void read_shell(KeyReader& r, SceneConfig& c) {
+  auto& s = c.shell;
+  s.layers = static_cast<int>(r.integer("shell.layers", 3, 1, 100, "1",
+                                        "Number of shell layers n used in Eq. 13."));
+  s.spring_constant = r.optional_number("shell.spring_constant", "N/m", Range::positive(),
+                                        "4.67 unless youngs_modulus is set",
+                                        "Spring constant kb of U = kb (r - r0)^2 (force 2 kb (r - r0)).");
+  s.youngs_modulus = r.optional_number("shell.youngs_modulus", "Pa", Range::positive(), "unset",
+                                       "Young's modulus E; kb = 6 E t0 / (3 n sqrt 3) (Eq. 13).");
+  s.break_ratio = r.number("shell.break_ratio", 1.2, "1", Range::above(1.0),
+                           "A bond breaks for good when its length exceeds break_ratio x its own r0.");
+  s.particle_mass = r.number("shell.particle_mass", 2.7e-15, "kg", Range::positive(), "Mass of a shell particle.");
+  s.next_nearest_bonds = r.boolean("shell.next_nearest_bonds", true,
+                                   "Bond next-nearest (sqrt 2 dL) shell neighbours as well as nearest ones.");
+}
+
+void read_repulsion(KeyReader& r, SceneConfig& c) {
+  auto& p = c.repulsion;
+  p.epsilon = r.number("repulsion.epsilon", 5e-15, "J", Range::non_negative(), "epsilon of Eq. 12.");
+  p.sigma_ratio = r.number("repulsion.sigma_ratio", 1.1, "1 (ratio to lattice.spacing)", Range::positive(),
+                           "Repulsion radius sigma / dL; the force is zero for r >= sigma.");
+  p.exponent_a = r.number("repulsion.exponent_a", 12, "1", Range::positive(), "Exponent a of Eq. 12.");
+  p.exponent_b = r.number("repulsion.exponent_b", 6, "1", Range::non_negative(), "Exponent b of Eq. 12 (a > b).");
+  c.coupling.no_slip = r.boolean("coupling.no_slip", true,
+                                 "Solid particles act as virtual fluid particles for the fluid near them "
+                                 "(density, pressure and no-slip viscosity); false: repulsion only.");
+}
+
+void read_plates(KeyReader& r, SceneConfig& c) {
+  auto& p = c.plates;
+  p.model = r.choice<PlateModel>("plates.model", PlateModel::Particles,
+                                 {{"particles", PlateModel::Particles}, {"wall", PlateModel::Wall}},
+                                 "Plates as particle layers (as the paper) or as analytic walls (the same "
+                                 "Eq. 12 integrated over the plate plane; cheaper).");
+  p.drive = r.choice<PlateDrive>("plates.drive", PlateDrive::Displacement,
+                                 {{"displacement", PlateDrive::Displacement}, {"force", PlateDrive::Force}},
+                                 "Upper plate at constant speed, or a rigid body under a force ramp.");
+  p.speed = r.number("plates.speed", 0.1, "m/s", Range::positive(), "Upper plate speed (displacement drive).");
+  p.mass = r.number("plates.mass", 1e-12, "kg", Range::positive(), "Upper plate mass (force drive).");
+  p.force_rate = r.number("plates.force_rate", 10.0, "N/s", Range::positive(),
+                          "Applied downward force on the upper plate grows as force_rate x t (force drive).");
+  p.damping_time = r.number("plates.damping_time", 0.0, "s", Range::non_negative(),
+                            "Force drive: plate velocity relaxes to zero with this time (0: undamped).");
+  p.width = r.number("plates.width", 50e-6, "m", Range::positive(), "Side of the square particle plates.");
+  p.layers = static_cast<int>(r.integer("plates.layers", 1, 1, 10, "1", "Particle layers per plate."));
+  p.clearance = r.number("plates.clearance", 0.0, "m", Range::non_negative(),
+                         "Initial gap between the upper plate and contact with the shell.");
+  c.settle.gravity = r.number("settle.gravity", 0.0, "m/s^2", Range::non_negative(),
+                              "Gravity along -z (settling and compression).");
+  c.settle.duration = r.number("settle.duration", 0.0, "s", Range::non_negative(),
+                               "Settling time before the upper plate starts to move.");
+}
+
+void read_integrator(KeyReader& r, SceneConfig& c) {
+  auto& i = c.integrator;
+  i.mode = r.choice<TimestepMode>("integrator.timestep", TimestepMode::Adaptive,
+                                  {{"fixed", TimestepMode::Fixed}, {"adaptive", TimestepMode::Adaptive}},
+                                  "Fixed dt, or dt = safety x the tightest stability limit of the active terms.");
+  i.dt = r.number("integrator.dt", 1e-10, "s", Range::positive(), "Fixed timestep (paper: 1e-10 s).");
+  i.safety = r.number("integrator.safety", 0.5, "1", Range::half_open(0.0, 1.0),
+                      "Adaptive dt as a fraction of the stability limit.");
+  i.dt_max = r.number("integrator.dt_max", 1e-8, "s", Range::positive(), "Upper bound of the adaptive dt.");
+  i.dt_min = r.number("integrator.dt_min", 1e-14, "s", Range::positive(),
+                      "An adaptive dt below this stops the run as a blow-up.");
+  i.skin_ratio = r.number("integrator.skin_ratio", 0.3, "1 (ratio to lattice.spacing)", Range::positive(),
+                          "Verlet-list skin / dL; lists are rebuilt when a particle has moved half of it.");
+  i.max_speed = r.number("integrator.max_speed", 100.0, "m/s", Range::positive(),
+                         "Blow-up guard: a particle faster than this stops the run with a diagnostic.");
+}
+
+void read_run_output(KeyReader& r, SceneConfig& c) {
+  c.run.end_displacement = r.number("run.end_displacement", 0.7, "1", Range::half_open(0.0, 1.0),
+                                    "Stop when the plate travel since contact reaches this fraction of H0.");
+  c.run.max_time = r.number("run.max_time", 1e-2, "s", Range::positive(), "Simulated time limit.");
+  c.run.max_steps = r.integer("run.max_steps", 0, 0, 1000000000000L, "1", "Step limit (0: none).");
+  c.run.domain_factor = r.number("run.domain_factor", 3.0, "1", Range::above(1.0),
+                                 "Particles farther than domain_factor x R_out from the capsule centre "
+                                 "(laterally) leave the simulation and count as released.");
+  c.output.frame_interval = r.number("output.frame_interval", 2e-5, "s", Range::positive(),
+                                     "Simulated time between particle frames in run.h5.");
+  c.output.observable_interval = r.number("output.observable_interval", 1e-6, "s", Range::positive(),
+                                          "Simulated time between rows of observables.");
+}
+
+void check_consistency(const KeyReader& r, const SceneConfig& c) {
+  if (c.capsule.inner_diameter >= c.capsule.outer_diameter)
+    r.inconsistent("capsule.inner_diameter", "capsule.outer_diameter", "inner_diameter < outer_diameter");
+  if (c.lattice.spacing > c.capsule.thickness())
+    r.inconsistent("lattice.spacing", "capsule.inner_diameter",
+                   "a spacing no larger than the shell thickness (outer - inner) / 2");
+  if (c.repulsion.exponent_a <= c.repulsion.exponent_b)
+    r.inconsistent("repulsion.exponent_a", "repulsion.exponent_b", "exponent_a > exponent_b (Eq. 12 repulsive)");
+  if (c.shell.spring_constant && c.shell.youngs_modulus)
+    r.inconsistent("shell.spring_constant", "shell.youngs_modulus", "only one of the two");
+  if (c.plates.model == PlateModel::Particles && c.plates.width < c.capsule.outer_diameter)
+    r.inconsistent("plates.width", "capsule.outer_diameter", "plates at least as wide as the capsule");
+  if (c.output.observable_interval > c.output.frame_interval)
+    r.inconsistent("output.observable_interval", "output.frame_interval", "observable_interval <= frame_interval");
+  if (c.integrator.mode == TimestepMode::Adaptive && c.integrator.dt_min >= c.integrator.dt_max)
+    r.inconsistent("integrator.dt_min", "integrator.dt_max", "dt_min < dt_max");
+  if (c.run.domain_factor * c.capsule.outer_diameter < c.plates.width && c.plates.model == PlateModel::Particles)
+    r.inconsistent("run.domain_factor", "plates.width", "a domain (domain_factor x outer diameter) wider than the plates");
+}
+
+SceneConfig read_all(KeyReader& r, const std::string& name) {
+  SceneConfig c;
+  c.name = name;
+  read_geometry(r, c);
+  read_fluid(r, c);
+  read_shell(r, c);
+  read_repulsion(r, c);
+  read_plates(r, c);
+  read_integrator(r, c);
+  read_run_output(r, c);
+  return c;
+}
+
+}  // namespace
+
+SceneConfig load_scene_config(ConfigSource& source) {
+  KeyReader r(source);
+  SceneConfig c = read_all(r, source.name());
+  r.reject_unknown_keys();
+  check_consistency(r, c);
+  if (c.shell.youngs_modulus)
+    c.shell.spring_constant = spring_constant_from_modulus(*c.shell.youngs_modulus, c.capsule.thickness(),
+                                                           c.shell.layers);
+  c.resolved_ini = r.resolved_ini();
+  return c;
+}
+
+SceneConfig load_scene_file(const std::string& path, const std::vector<std::string>& overrides) {
+  ConfigSource source = path.empty() ? ConfigSource::empty() : ConfigSource::from_file(path);
+  for (const auto& o : overrides) source.apply_override(o);
+  return load_scene_config(source);
+}
+
+std::string config_reference_markdown() {
+  ConfigSource empty = ConfigSource::empty();
+  KeyReader r(empty);
+  read_all(r, "");
+  std::ostringstream out;
+  out << "# Scene file reference\n\n"
+      << "Generated by `capsim config-doc` from the code that reads the keys; do not edit by hand.\n"
+      << "A scene file is INI: `[section]` headers, `key = value` lines, `#` comments. Any key can be\n"
+      << "overridden on the command line with `--set section.key=value`. Unknown keys, values of the\n"
+      << "wrong type or out of range, and inconsistent combinations are errors naming file, line,\n"
+      << "value and what was expected; nothing is clamped. All units are SI.\n\n"
+      << "| key | unit | default | allowed | meaning |\n|---|---|---|---|---|\n";
+  for (const auto& s : r.specs())
+    out << "| `" << s.key << "` | " << s.unit << " | " << s.default_text << " | " << s.expected << " | "
+        << s.meaning << " |\n";
+  return out.str();
+}
+
+}  // namespace capsim

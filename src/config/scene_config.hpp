@@ -1,0 +1,129 @@
+#pragma once
+// The typed parameters of one scene, all in SI units. load_scene_config() is
+// the only place that maps scene keys to these fields; docs/config.md is
+// generated from the same reads (capsim config-doc).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "config/config_source.hpp"
+#include "config/key_reader.hpp"
+
+namespace capsim {
+
+struct CapsuleParams {
+  double outer_diameter = 31e-6;  // m
+  double inner_diameter = 26e-6;  // m
+  double thickness() const { return 0.5 * (outer_diameter - inner_diameter); }  // m
+};
+
+struct LatticeParams {
+  double spacing = 1.07e-6;  // m, dL: simple-cubic lattice of shell and fluid sites
+};
+
+struct FluidParams {
+  bool enabled = true;
+  double rest_density = 900.0;       // kg/m^3, rho0
+  double sound_speed = 1.1;          // m/s, c0
+  double dynamic_viscosity = 1e-3;   // Pa s, mu (kinematic nu = mu / rho0)
+  double support_ratio = 1.1;        // h / dL, h = Lucy kernel support radius
+  double viscosity_b = 0.01;         // -, b of Eq. 4
+  std::optional<double> alpha;       // -, artificial viscosity; default 8 nu / (h c0) (Eq. 5)
+};
+
+struct ShellParams {
+  int layers = 3;                          // -, n of Eq. 13
+  std::optional<double> spring_constant;   // N/m, kb of Eq. 8 (U = kb (r - r0)^2)
+  std::optional<double> youngs_modulus;    // Pa, E; kb from Eq. 13 when given
+  double break_ratio = 1.2;                // -, a bond breaks when r > break_ratio * r0
+  double particle_mass = 2.7e-15;          // kg
+  bool next_nearest_bonds = true;          // -, bond sqrt(2) dL neighbours too
+  double kb() const;                       // N/m, resolved spring constant
+};
+
+struct RepulsionParams {
+  double epsilon = 5e-15;    // J, Eq. 12
+  double sigma_ratio = 1.1;  // sigma / dL; zero force for r >= sigma
+  double exponent_a = 12;    // -, repulsive exponent
+  double exponent_b = 6;     // -, attractive exponent (a > b)
+};
+
+struct CouplingParams {
+  bool no_slip = true;  // -, solids act as virtual fluid particles (density, pressure, viscosity)
+};
+
+enum class PlateModel { Particles, Wall };
+enum class PlateDrive { Displacement, Force };
+
+struct PlateParams {
+  PlateModel model = PlateModel::Particles;
+  PlateDrive drive = PlateDrive::Displacement;
+  double speed = 0.1;          // m/s, upper plate speed (displacement drive)
+  double mass = 1e-12;         // kg, upper plate mass (force drive)
+  double force_rate = 10.0;    // N/s, applied force ramp dF/dt (force drive)
+  double damping_time = 1e-5;  // s, velocity relaxation time of the force-driven plate (0: none)
+  double width = 50e-6;        // m, side of the square particle plates
+  int layers = 1;              // -, particle layers per plate
+  double clearance = 0.0;      // m, initial gap between upper plate and contact distance
+};
+
+struct SettleParams {
+  double gravity = 0.0;   // m/s^2, acceleration along -z during settling and compression
+  double duration = 0.0;  // s, settling before the upper plate moves
+};
+
+enum class TimestepMode { Fixed, Adaptive };
+
+struct IntegratorParams {
+  TimestepMode mode = TimestepMode::Adaptive;
+  double dt = 1e-10;        // s, fixed step
+  double safety = 0.5;      // -, fraction of the tightest stability limit (adaptive)
+  double dt_max = 1e-8;     // s, upper bound of the adaptive step
+  double dt_min = 1e-14;    // s, a step limit below this is reported as a blow-up
+  double skin_ratio = 0.3;  // skin / dL of the Verlet lists
+  double max_speed = 100.0; // m/s, any particle faster than this stops the run (blow-up guard)
+};
+
+struct RunParams {
+  double end_displacement = 0.7;  // -, stop when the plate travel reaches this fraction of H0
+  double max_time = 1e-2;         // s, simulated time limit
+  long max_steps = 0;             // -, 0: no step limit
+  double domain_factor = 3.0;     // -, particles farther than this x R_out from the centre leave
+};
+
+struct OutputParams {
+  double frame_interval = 2e-5;       // s, simulated time between particle frames
+  double observable_interval = 1e-6;  // s, simulated time between observable rows
+};
+
+struct SceneConfig {
+  std::string name;
+  CapsuleParams capsule;
+  LatticeParams lattice;
+  FluidParams fluid;
+  ShellParams shell;
+  RepulsionParams repulsion;
+  CouplingParams coupling;
+  PlateParams plates;
+  SettleParams settle;
+  IntegratorParams integrator;
+  RunParams run;
+  OutputParams output;
+  std::string resolved_ini;  // every key with its resolved value
+
+  double support_radius() const { return fluid.support_ratio * lattice.spacing; }  // m, h
+  double sigma() const { return repulsion.sigma_ratio * lattice.spacing; }          // m
+  double kinematic_viscosity() const { return fluid.dynamic_viscosity / fluid.rest_density; }  // m^2/s
+  double alpha() const;  // -, Eq. 5 unless set
+};
+
+// Reads every key (so the reader also documents them) and validates.
+SceneConfig load_scene_config(ConfigSource& source);
+SceneConfig load_scene_file(const std::string& path, const std::vector<std::string>& overrides);
+// Markdown reference of every key: unit, default, allowed values, meaning.
+std::string config_reference_markdown();
+
+// Eq. 13: kb = 6 E t0 / (3 n sqrt(3)), N/m.
+double spring_constant_from_modulus(double youngs_modulus, double thickness, int layers);
+
+}  // namespace capsim

@@ -1,0 +1,35 @@
+#pragma once
+// Where every force term adds its contributions: per-thread force and
+// stiffness buffers, summed in thread order into the particle arrays.
+#include <omp.h>
+
+#include "common/thread_buffers.hpp"
+#include "particles/particle_system.hpp"
+
+namespace capsim {
+
+struct ForceAccumulator {
+  ThreadBuffers<Vec3> force;        // N
+  ThreadBuffers<double> stiffness;  // N/m, sum of pair stiffnesses per particle (adaptive dt)
+  bool track_stiffness = false;
+  bool track_energy = false;
+  double potential_energy = 0;      // J, summed by terms when track_energy
+
+  void resize(int threads, std::size_t n) {
+    force.resize(threads, n, Vec3::Zero());
+    stiffness.resize(threads, n, 0.0);
+  }
+  static int thread() { return omp_get_thread_num(); }
+
+  // Adds the buffers into p.force and into `stiff` (both zeroed first by the caller).
+  void reduce(ParticleSystem& p, std::vector<double>& stiff) {
+    const std::size_t n = p.size();
+#pragma omp parallel
+    {
+      force.reduce_into(p.force, 0, n);
+      if (track_stiffness) stiffness.reduce_into(stiff, 0, n);
+    }
+  }
+};
+
+}  // namespace capsim

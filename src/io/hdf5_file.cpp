@@ -1,0 +1,229 @@
+#include "io/hdf5_file.hpp"
+
+#include "common/error.hpp"
+
+namespace capsim::h5 {
+namespace {
+
+hid_t check(hid_t id, const std::string& what) {
+  if (id < 0) throw Error("HDF5: " + what);
+  return id;
+}
+void check(herr_t status, const std::string& what, int) {
+  if (status < 0) throw Error("HDF5: " + what);
+}
+
+// HDF5 prints its own error stack to stderr by default; capsim reports errors itself.
+struct SilenceHdf5 {
+  SilenceHdf5() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+} silence;
+
+}  // namespace
+
+Handle& Handle::operator=(Handle&& o) noexcept {
+  if (this != &o) {
+    if (id_ >= 0 && close_) close_(id_);
+    id_ = o.id_;
+    close_ = o.close_;
+    o.id_ = -1;
+  }
+  return *this;
+}
+
+Handle::~Handle() {
+  if (id_ >= 0 && close_) close_(id_);
+}
+
+Handle create_file(const std::string& path) {
+  return {check(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), "cannot create " + path), H5Fclose};
+}
+
+Handle open_file_readonly(const std::string& path) {
+  return {check(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), path + ": not a readable HDF5 run file"),
+          H5Fclose};
+}
+
+Handle create_group(hid_t parent, const std::string& path) {
+  Handle lcpl(H5Pcreate(H5P_LINK_CREATE), H5Pclose);
+  H5Pset_create_intermediate_group(lcpl.id(), 1);
+  return {check(H5Gcreate2(parent, path.c_str(), lcpl.id(), H5P_DEFAULT, H5P_DEFAULT), "cannot create group " + path),
+          H5Gclose};
+}
+
+Handle open_group(hid_t parent, const std::string& path) {
+  return {check(H5Gopen2(parent, path.c_str(), H5P_DEFAULT), "missing group " + path), H5Gclose};
+}
+
+Handle open_dataset(hid_t parent, const std::string& path) {
+  return {check(H5Dopen2(parent, path.c_str(), H5P_DEFAULT), "missing dataset " + path), H5Dclose};
+}
+
+bool exists(hid_t parent, const std::string& path) {
+  // Check each component so that a missing intermediate group is not an error.
+  std::string partial;
+  std::size_t start = 0;
+  while (start <= path.size()) {
+    const auto slash = path.find('/', start);
+    partial = path.substr(0, slash == std::string::npos ? path.size() : slash);
+    if (!partial.empty() && H5Lexists(parent, partial.c_str(), H5P_DEFAULT) <= 0) return false;
+    if (slash == std::string::npos) break;
+    start = slash + 1;
+  }
+  return true;
+}
+
+Handle create_series(hid_t parent, const std::string& name, hid_t type, const std::vector<hsize_t>& tail,
+                     hsize_t chunk_rows) {
+  std::vector<hsize_t> dims{0}, max{H5S_UNLIMITED}, chunk{chunk_rows};
+  for (hsize_t t : tail) {
+    dims.push_back(t);
+    max.push_back(t);
+    chunk.push_back(std::max<hsize_t>(1, std::min<hsize_t>(t, 1 << 16)));
+  }
+  Handle space(H5Screate_simple(int(dims.size()), dims.data(), max.data()), H5Sclose);
+  Handle props(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+  H5Pset_chunk(props.id(), int(chunk.size()), chunk.data());
+  H5Pset_shuffle(props.id());
+  H5Pset_deflate(props.id(), 4);
+  return {check(H5Dcreate2(parent, name.c_str(), type, space.id(), H5P_DEFAULT, props.id(), H5P_DEFAULT),
+                "cannot create dataset " + name),
+          H5Dclose};
+}
+
+void append_row(hid_t dataset, hid_t type, const void* data) {
+  std::vector<hsize_t> dims = shape(dataset);
+  std::vector<hsize_t> start(dims.size(), 0), count = dims;
+  start[0] = dims[0];
+  count[0] = 1;
+  dims[0] += 1;
+  check(H5Dset_extent(dataset, dims.data()), "cannot extend dataset", 0);
+  Handle file_space(H5Dget_space(dataset), H5Sclose);
+  H5Sselect_hyperslab(file_space.id(), H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr);
+  Handle mem_space(H5Screate_simple(int(count.size()), count.data(), nullptr), H5Sclose);
+  check(H5Dwrite(dataset, type, mem_space.id(), file_space.id(), H5P_DEFAULT, data), "cannot write row", 0);
+}
+
+Handle create_fixed(hid_t parent, const std::string& name, hid_t type, const std::vector<hsize_t>& dims,
+                    const void* data) {
+  Handle space(H5Screate_simple(int(dims.size()), dims.data(), nullptr), H5Sclose);
+  Handle props(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+  bool nonempty = true;
+  for (hsize_t d : dims) nonempty = nonempty && d > 0;
+  if (nonempty) {
+    std::vector<hsize_t> chunk = dims;
+    chunk[0] = std::min<hsize_t>(dims[0], 1 << 16);
+    H5Pset_chunk(props.id(), int(chunk.size()), chunk.data());
+    H5Pset_shuffle(props.id());
+    H5Pset_deflate(props.id(), 4);
+  }
+  Handle d(check(H5Dcreate2(parent, name.c_str(), type, space.id(), H5P_DEFAULT, props.id(), H5P_DEFAULT),
+                 "cannot create dataset " + name),
+           H5Dclose);
+  if (nonempty && data) write_full(d.id(), type, data);
+  return d;
+}
+
+void write_full(hid_t dataset, hid_t type, const void* data) {
+  check(H5Dwrite(dataset, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "cannot write dataset", 0);
+}
+
+namespace {
+void replace_attribute(hid_t object, const std::string& name) {
+  if (H5Aexists(object, name.c_str()) > 0) H5Adelete(object, name.c_str());
+}
+}  // namespace
+
+void set_attribute(hid_t object, const std::string& name, const std::string& value) {
+  replace_attribute(object, name);
+  Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+  H5Tset_size(type.id(), std::max<std::size_t>(1, value.size()));
+  H5Tset_strpad(type.id(), H5T_STR_NULLPAD);
+  Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+  Handle a(check(H5Acreate2(object, name.c_str(), type.id(), space.id(), H5P_DEFAULT, H5P_DEFAULT),
+                 "cannot create attribute " + name),
+           H5Aclose);
+  check(H5Awrite(a.id(), type.id(), value.empty() ? "" : value.data()), "cannot write attribute " + name, 0);
+}
+
+template <typename T>
+static void set_scalar(hid_t object, const std::string& name, hid_t type, T value) {
+  replace_attribute(object, name);
+  Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+  Handle a(check(H5Acreate2(object, name.c_str(), type, space.id(), H5P_DEFAULT, H5P_DEFAULT),
+                 "cannot create attribute " + name),
+           H5Aclose);
+  check(H5Awrite(a.id(), type, &value), "cannot write attribute " + name, 0);
+}
+
+void set_attribute(hid_t object, const std::string& name, double value) {
+  set_scalar(object, name, H5T_NATIVE_DOUBLE, value);
+}
+void set_attribute(hid_t object, const std::string& name, std::int64_t value) {
+  set_scalar(object, name, H5T_NATIVE_INT64, value);
+}
+void set_attribute(hid_t object, const std::string& name, const std::vector<int>& value) {
+  replace_attribute(object, name);
+  const hsize_t n = value.size();
+  Handle space(H5Screate_simple(1, &n, nullptr), H5Sclose);
+  Handle a(check(H5Acreate2(object, name.c_str(), H5T_NATIVE_INT, space.id(), H5P_DEFAULT, H5P_DEFAULT),
+                 "cannot create attribute " + name),
+           H5Aclose);
+  check(H5Awrite(a.id(), H5T_NATIVE_INT, value.data()), "cannot write attribute " + name, 0);
+}
+
+bool has_attribute(hid_t object, const std::string& name) { return H5Aexists(object, name.c_str()) > 0; }
+
+std::string read_string_attribute(hid_t object, const std::string& name) {
+  Handle a(check(H5Aopen(object, name.c_str(), H5P_DEFAULT), "missing attribute " + name), H5Aclose);
+  Handle type(H5Aget_type(a.id()), H5Tclose);
+  if (H5Tis_variable_str(type.id()) > 0) {
+    char* s = nullptr;
+    Handle mem(H5Tcopy(H5T_C_S1), H5Tclose);
+    H5Tset_size(mem.id(), H5T_VARIABLE);
+    check(H5Aread(a.id(), mem.id(), &s), "cannot read attribute " + name, 0);
+    std::string out = s ? s : "";
+    H5free_memory(s);
+    return out;
+  }
+  std::string out(H5Tget_size(type.id()), '\0');
+  check(H5Aread(a.id(), type.id(), out.data()), "cannot read attribute " + name, 0);
+  return out.substr(0, out.find('\0'));
+}
+
+double read_double_attribute(hid_t object, const std::string& name) {
+  Handle a(check(H5Aopen(object, name.c_str(), H5P_DEFAULT), "missing attribute " + name), H5Aclose);
+  double v = 0;
+  check(H5Aread(a.id(), H5T_NATIVE_DOUBLE, &v), "cannot read attribute " + name, 0);
+  return v;
+}
+
+std::int64_t read_int_attribute(hid_t object, const std::string& name) {
+  Handle a(check(H5Aopen(object, name.c_str(), H5P_DEFAULT), "missing attribute " + name), H5Aclose);
+  std::int64_t v = 0;
+  check(H5Aread(a.id(), H5T_NATIVE_INT64, &v), "cannot read attribute " + name, 0);
+  return v;
+}
+
+std::vector<hsize_t> shape(hid_t dataset) {
+  Handle space(H5Dget_space(dataset), H5Sclose);
+  const int rank = H5Sget_simple_extent_ndims(space.id());
+  std::vector<hsize_t> dims(static_cast<std::size_t>(std::max(rank, 0)));
+  H5Sget_simple_extent_dims(space.id(), dims.data(), nullptr);
+  return dims;
+}
+
+void read_rows(hid_t dataset, hid_t type, hsize_t row, hsize_t count, void* out) {
+  std::vector<hsize_t> dims = shape(dataset);
+  if (dims.empty() || row + count > dims[0]) throw Error("HDF5: row range outside the dataset");
+  std::vector<hsize_t> start(dims.size(), 0), cnt = dims;
+  start[0] = row;
+  cnt[0] = count;
+  Handle file_space(H5Dget_space(dataset), H5Sclose);
+  H5Sselect_hyperslab(file_space.id(), H5S_SELECT_SET, start.data(), nullptr, cnt.data(), nullptr);
+  Handle mem_space(H5Screate_simple(int(cnt.size()), cnt.data(), nullptr), H5Sclose);
+  check(H5Dread(dataset, type, mem_space.id(), file_space.id(), H5P_DEFAULT, out), "cannot read rows", 0);
+}
+
+void flush(hid_t file) { H5Fflush(file, H5F_SCOPE_GLOBAL); }
+
+}  // namespace capsim::h5

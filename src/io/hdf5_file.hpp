@@ -1,0 +1,60 @@
+#pragma once
+// Thin RAII layer over the HDF5 C API: files, groups, extendable chunked
+// datasets (compressed), attributes. Errors become capsim::Error.
+#include <hdf5.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace capsim::h5 {
+
+class Handle {
+ public:
+  Handle() = default;
+  Handle(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
+  Handle(Handle&& o) noexcept : id_(o.id_), close_(o.close_) { o.id_ = -1; }
+  Handle& operator=(Handle&& o) noexcept;
+  Handle(const Handle&) = delete;
+  Handle& operator=(const Handle&) = delete;
+  ~Handle();
+  hid_t id() const { return id_; }
+  bool valid() const { return id_ >= 0; }
+
+ private:
+  hid_t id_ = -1;
+  herr_t (*close_)(hid_t) = nullptr;
+};
+
+Handle create_file(const std::string& path);
+Handle open_file_readonly(const std::string& path);
+Handle create_group(hid_t parent, const std::string& path);  // creates intermediate groups
+Handle open_group(hid_t parent, const std::string& path);
+Handle open_dataset(hid_t parent, const std::string& path);
+bool exists(hid_t parent, const std::string& path);
+
+// A dataset of shape [unlimited, tail...], chunked along the first axis and compressed.
+Handle create_series(hid_t parent, const std::string& name, hid_t type, const std::vector<hsize_t>& tail,
+                     hsize_t chunk_rows);
+// Appends one row (tail-shaped) of `type` from data.
+void append_row(hid_t dataset, hid_t type, const void* data);
+// A fixed dataset written once (or overwritten with write_full).
+Handle create_fixed(hid_t parent, const std::string& name, hid_t type, const std::vector<hsize_t>& dims,
+                    const void* data);
+void write_full(hid_t dataset, hid_t type, const void* data);
+
+void set_attribute(hid_t object, const std::string& name, const std::string& value);
+void set_attribute(hid_t object, const std::string& name, double value);
+void set_attribute(hid_t object, const std::string& name, std::int64_t value);
+void set_attribute(hid_t object, const std::string& name, const std::vector<int>& value);
+std::string read_string_attribute(hid_t object, const std::string& name);
+double read_double_attribute(hid_t object, const std::string& name);
+std::int64_t read_int_attribute(hid_t object, const std::string& name);
+bool has_attribute(hid_t object, const std::string& name);
+
+std::vector<hsize_t> shape(hid_t dataset);
+// Reads rows [row, row+count) of a dataset into out (sized by the caller's type).
+void read_rows(hid_t dataset, hid_t type, hsize_t row, hsize_t count, void* out);
+void flush(hid_t file);
+
+}  // namespace capsim::h5

@@ -1,0 +1,161 @@
+#include "io/run_file_writer.hpp"
+
+#include "capsim/version.hpp"
+#include "common/error.hpp"
+#include "io/run_file_layout.hpp"
+
+namespace capsim {
+namespace {
+
+using Element = RunFileWriter::Element;
+
+Element make_element(hid_t file, const std::string& path, hid_t type, const std::vector<hsize_t>& tail,
+                     const char* unit) {
+  Element e;
+  e.group = h5::create_group(file, path);
+  e.step = h5::create_series(e.group.id(), "step", H5T_NATIVE_INT64, {}, 256);
+  e.time = h5::create_series(e.group.id(), "time", H5T_NATIVE_DOUBLE, {}, 256);
+  e.value = h5::create_series(e.group.id(), "value", type, tail, tail.empty() ? 256 : 1);
+  h5::set_attribute(e.time.id(), "unit", std::string("s"));
+  h5::set_attribute(e.value.id(), "unit", std::string(unit));
+  return e;
+}
+
+void append_element(Element& e, std::int64_t step, double time, hid_t type, const void* data) {
+  h5::append_row(e.step.id(), H5T_NATIVE_INT64, &step);
+  h5::append_row(e.time.id(), H5T_NATIVE_DOUBLE, &time);
+  h5::append_row(e.value.id(), type, data);
+}
+
+struct ObservableSpec {
+  const char* name;
+  const char* unit;
+};
+const ObservableSpec kObservableSpecs[] = {
+    {"plate_force", "N"},          {"lower_plate_force", "N"},     {"plate_gap", "m"},
+    {"displacement_percent", "%"}, {"broken_bonds", "1"},          {"mean_fluid_pressure", "Pa"},
+    {"fluid_released_fraction", "1"}, {"max_density_deviation", "1"}, {"kinetic_energy", "J"},
+    {"max_speed", "m s-1"},        {"dt", "s"},
+};
+
+std::vector<double> observable_values(const Observables& o) {
+  return {o.plate_force, o.lower_plate_force, o.plate_gap, 100.0 * o.displacement, double(o.broken_bonds),
+          o.mean_fluid_pressure, o.fluid_released_fraction, o.max_density_deviation, o.kinetic_energy, o.max_speed,
+          o.dt};
+}
+
+void write_parameters(hid_t group, const Simulation& sim, const RunMetadata& meta) {
+  const Scene& s = sim.scene();
+  const ParticleSystem& p = s.particles;
+  h5::set_attribute(group, "config", sim.config().resolved_ini);
+  h5::set_attribute(group, "scene_file", meta.scene_file);
+  h5::set_attribute(group, "capsim_version", std::string(kVersion));
+  h5::set_attribute(group, "threads", std::int64_t(meta.threads));
+  h5::set_attribute(group, "status", std::string("running"));
+  h5::set_attribute(group, "fluid_particles", std::int64_t(p.fluid.size()));
+  h5::set_attribute(group, "shell_particles", std::int64_t(p.shell.size()));
+  h5::set_attribute(group, "plate_particles", std::int64_t(p.lower_plate.size() + p.upper_plate.size()));
+  h5::set_attribute(group, "capsule_height_m", s.capsule_height);
+  h5::set_attribute(group, "contact_gap_m", sim.contact_gap());
+  h5::set_attribute(group, "lattice_spacing_m", sim.config().lattice.spacing);
+  h5::set_attribute(group, "fluid_particle_mass_kg", s.fluid_particle_mass);
+  h5::set_attribute(group, "lower_plate_z_m", s.plates.lower_z);
+  h5::set_attribute(group, "species_names", std::string("0 fluid, 1 shell, 2 lower_plate, 3 upper_plate"));
+}
+
+}  // namespace
+
+RunFileWriter::RunFileWriter(const std::string& path, const Simulation& sim, const RunMetadata& meta)
+    : file_(h5::create_file(path)) {
+  const hid_t f = file_.id();
+  {
+    h5::Handle h5md = h5::create_group(f, "/h5md");
+    h5::set_attribute(h5md.id(), "version", std::vector<int>{1, 1});
+    h5::Handle author = h5::create_group(f, "/h5md/author");
+    h5::set_attribute(author.id(), "name", std::string("capsim user"));
+    h5::Handle creator = h5::create_group(f, "/h5md/creator");
+    h5::set_attribute(creator.id(), "name", std::string("capsim"));
+    h5::set_attribute(creator.id(), "version", std::string(kVersion));
+    h5::Handle box = h5::create_group(f, std::string(layout::kParticles) + "/box");
+    h5::set_attribute(box.id(), "dimension", std::int64_t(3));
+    h5::set_attribute(box.id(), "boundary", std::string("none none none"));
+  }
+  const hsize_t n = sim.particles().size();
+  auto add = [&](const char* path, hid_t type, std::vector<hsize_t> tail, const char* unit) {
+    particle_elements_.emplace_back(path, make_element(f, path, type, tail, unit));
+  };
+  add(layout::kPosition, H5T_NATIVE_DOUBLE, {n, 3}, "m");
+  add(layout::kVelocity, H5T_NATIVE_DOUBLE, {n, 3}, "m s-1");
+  add(layout::kSpecies, H5T_NATIVE_INT8, {n}, "1");
+  add(layout::kDensity, H5T_NATIVE_DOUBLE, {n}, "kg m-3");
+  add(layout::kPressure, H5T_NATIVE_DOUBLE, {n}, "Pa");
+  add(layout::kIntactBonds, H5T_NATIVE_INT32, {n}, "1");
+  add(layout::kActive, H5T_NATIVE_UINT8, {n}, "1");
+
+  const BondNetwork& bonds = sim.bonds();
+  std::vector<std::int32_t> pairs;
+  std::vector<double> r0;
+  for (std::size_t b = 0; b < bonds.size(); ++b) {
+    pairs.push_back(std::int32_t(bonds.i(b)));
+    pairs.push_back(std::int32_t(bonds.j(b)));
+    r0.push_back(bonds.r0(b));
+  }
+  h5::Handle conn = h5::create_group(f, "/connectivity");
+  const hsize_t nb = bonds.size();
+  h5::Handle pair_ds = h5::create_fixed(f, layout::kBonds, H5T_NATIVE_INT32, {nb, 2}, pairs.data());
+  h5::set_attribute(pair_ds.id(), "particles_group", std::string(layout::kParticles));
+  h5::Handle r0_ds = h5::create_fixed(f, layout::kBondR0, H5T_NATIVE_DOUBLE, {nb}, r0.data());
+  h5::set_attribute(r0_ds.id(), "unit", std::string("m"));
+  break_step_ = h5::create_fixed(f, layout::kBondBreakStep, H5T_NATIVE_INT64, {nb}, nullptr);
+  break_time_ = h5::create_fixed(f, layout::kBondBreakTime, H5T_NATIVE_DOUBLE, {nb}, nullptr);
+  h5::set_attribute(break_time_.id(), "unit", std::string("s"));
+  write_bond_record(sim);
+
+  h5::Handle obs = h5::create_group(f, layout::kObservables);
+  for (const auto& spec : kObservableSpecs)
+    observables_.emplace_back(spec.name, make_element(f, std::string(layout::kObservables) + "/" + spec.name,
+                                                      H5T_NATIVE_DOUBLE, {}, spec.unit));
+  parameters_ = h5::create_group(f, layout::kParameters);
+  write_parameters(parameters_.id(), sim, meta);
+  flush();
+}
+
+void RunFileWriter::write_bond_record(const Simulation& sim) {
+  if (sim.bonds().size() == 0) return;
+  h5::write_full(break_step_.id(), H5T_NATIVE_INT64, sim.bonds().broken_step().data());
+  h5::write_full(break_time_.id(), H5T_NATIVE_DOUBLE, sim.bonds().broken_time().data());
+}
+
+void RunFileWriter::write_frame(const Simulation& sim) {
+  const ParticleSystem& p = sim.particles();
+  const std::int64_t step = sim.step_count();
+  const double t = sim.time();
+  const std::vector<std::int32_t> intact = sim.bonds().intact_per_particle(p.size());
+  for (auto& [name, e] : particle_elements_) {
+    if (name == layout::kPosition) append_element(e, step, t, H5T_NATIVE_DOUBLE, p.position.data());
+    else if (name == layout::kVelocity) append_element(e, step, t, H5T_NATIVE_DOUBLE, p.velocity.data());
+    else if (name == layout::kSpecies) append_element(e, step, t, H5T_NATIVE_INT8, p.kind.data());
+    else if (name == layout::kDensity) append_element(e, step, t, H5T_NATIVE_DOUBLE, p.density.data());
+    else if (name == layout::kPressure) append_element(e, step, t, H5T_NATIVE_DOUBLE, p.pressure.data());
+    else if (name == layout::kIntactBonds) append_element(e, step, t, H5T_NATIVE_INT32, intact.data());
+    else if (name == layout::kActive) append_element(e, step, t, H5T_NATIVE_UINT8, p.active.data());
+  }
+  write_bond_record(sim);
+  ++frames_;
+  flush();
+}
+
+void RunFileWriter::write_observables(const Observables& o) {
+  const std::vector<double> values = observable_values(o);
+  for (std::size_t k = 0; k < observables_.size(); ++k)
+    append_element(observables_[k].second, o.step, o.time, H5T_NATIVE_DOUBLE, &values[k]);
+}
+
+void RunFileWriter::set_status(const std::string& status) {
+  h5::set_attribute(parameters_.id(), "status", status);
+  flush();
+}
+
+void RunFileWriter::flush() { h5::flush(file_.id()); }
+
+}  // namespace capsim

@@ -1,0 +1,45 @@
+#pragma once
+// Writes OUTDIR/run.h5: particle frames, the bond record, observables and the
+// resolved configuration. Every frame is flushed so that an interrupted run
+// leaves a readable file up to its last frame.
+#include <string>
+#include <vector>
+
+#include "analysis/observables.hpp"
+#include "io/hdf5_file.hpp"
+#include "simulation/simulation.hpp"
+
+namespace capsim {
+
+struct RunMetadata {
+  std::string scene_file;
+  int threads = 1;
+};
+
+class RunFileWriter {
+ public:
+  RunFileWriter(const std::string& path, const Simulation& sim, const RunMetadata& meta);
+  void write_frame(const Simulation& sim);
+  void write_observables(const Observables& o);
+  // The run's end: status ("completed: ...", "interrupted: SIGINT", "failed: ...").
+  void set_status(const std::string& status);
+  void flush();
+  long frames() const { return frames_; }
+
+  // An H5MD time-dependent element: group with step, time and value datasets.
+  struct Element {
+    h5::Handle group, step, time, value;
+  };
+
+ private:
+  Element& particle_element(const std::string& name);
+  void write_bond_record(const Simulation& sim);
+
+  h5::Handle file_;
+  std::vector<std::pair<std::string, Element>> particle_elements_;
+  std::vector<std::pair<std::string, Element>> observables_;
+  h5::Handle break_step_, break_time_, parameters_;
+  long frames_ = 0;
+};
+
+}  // namespace capsim

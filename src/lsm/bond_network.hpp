@@ -1,0 +1,51 @@
+#pragma once
+// The shell's bonds: a flat list (for breakage and output) and compressed rows
+// per shell particle (for a scatter-free, thread-deterministic force loop).
+// A bond breaks for good when r > break_ratio * r0; broken_step records when.
+#include <cstdint>
+#include <vector>
+
+#include "common/vec3.hpp"
+#include "particles/particle_system.hpp"
+
+namespace capsim {
+
+class BondNetwork {
+ public:
+  void add(std::uint32_t i, std::uint32_t j, double r0);
+  // Builds the per-particle rows; call once after all bonds are added.
+  void finalize(const IndexRange& shell);
+
+  // Marks every intact bond longer than its threshold broken at `step`.
+  // Returns the number that broke now.
+  std::size_t break_overstretched(const std::vector<Vec3>& x, double break_ratio, std::int64_t step, double time);
+
+  std::size_t size() const { return r0_.size(); }
+  std::size_t broken_count() const { return broken_count_; }
+  bool intact(std::size_t b) const { return broken_step_[b] < 0; }
+  std::uint32_t i(std::size_t b) const { return i_[b]; }
+  std::uint32_t j(std::size_t b) const { return j_[b]; }
+  double r0(std::size_t b) const { return r0_[b]; }
+  const std::vector<std::int64_t>& broken_step() const { return broken_step_; }
+  const std::vector<double>& broken_time() const { return broken_time_; }  // s, -1 intact
+  // Sets a bond's break record (restart, bonds of particles that left, tests).
+  void set_broken(std::size_t b, std::int64_t step, double time);
+
+  // Row of shell particle p: bond ids in [row_begin(p), row_end(p)).
+  std::uint32_t row_begin(std::uint32_t p) const { return row_offset_[p - shell_.begin]; }
+  std::uint32_t row_end(std::uint32_t p) const { return row_offset_[p - shell_.begin + 1]; }
+  std::uint32_t row_bond(std::uint32_t k) const { return row_bond_[k]; }
+  // Intact bonds per particle (0 for non-shell particles), for output.
+  std::vector<std::int32_t> intact_per_particle(std::size_t n_particles) const;
+
+ private:
+  std::vector<std::uint32_t> i_, j_;
+  std::vector<double> r0_;
+  std::vector<std::int64_t> broken_step_;
+  std::vector<double> broken_time_;
+  std::size_t broken_count_ = 0;
+  IndexRange shell_;
+  std::vector<std::uint32_t> row_offset_, row_bond_;
+};
+
+}  // namespace capsim

@@ -1,0 +1,41 @@
+#pragma once
+// Verlet lists with a skin, built from the cell grid, one list per
+// interacting pair of kinds. Only the lists a scene needs are built:
+//   fluid_fluid  (SPH)                 owners fluid,  j fluid with j > i (half list)
+//   fluid_solid  (SPH virtual + Eq.12) owners fluid,  j shell or plate particle
+//   shell_plate  (Eq. 12)              owners shell,  j plate particle
+// Rebuilt when some particle has moved more than half the skin.
+#include "neighbor/cell_grid.hpp"
+#include "neighbor/pair_list.hpp"
+
+namespace capsim {
+
+struct NeighborPlan {
+  bool fluid_fluid = false, fluid_solid = false, shell_plate = false;
+  double cutoff_ff = 0, cutoff_fs = 0, cutoff_sp = 0;  // m, interaction cutoffs
+  double skin = 0;                                     // m
+  Vec3 domain_lo = Vec3::Zero(), domain_hi = Vec3::Zero();
+};
+
+class NeighborLists {
+ public:
+  void configure(const NeighborPlan& plan, const ParticleSystem& p);
+  void build(const ParticleSystem& p);
+  bool needs_rebuild(const ParticleSystem& p) const;
+
+  const PairList& fluid_fluid() const { return ff_; }
+  const PairList& fluid_solid() const { return fs_; }
+  const PairList& shell_plate() const { return sp_; }
+  long builds() const { return builds_; }
+
+ private:
+  void build_list(const ParticleSystem& p, PairList& list, IndexRange candidates, double cutoff, bool half);
+
+  NeighborPlan plan_;
+  CellGrid grid_;
+  PairList ff_, fs_, sp_;
+  std::vector<Vec3> reference_;
+  long builds_ = 0;
+};
+
+}  // namespace capsim

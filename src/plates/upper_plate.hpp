@@ -1,0 +1,33 @@
+#pragma once
+// Motion of the rigid upper plate (the lower plate is fixed).
+// Displacement drive: z(t) = z0 - speed * (t - t_start) for t > t_start, exactly.
+// Force drive: a rigid body of mass M under the capsule's load L(t) (N, +z) and
+// an applied downward force F(t) = force_rate * (t - t_start):
+//   M dv/dt = L - F(t) - M v / tau        (tau = damping_time; no damping term when 0)
+// integrated with the same velocity-Verlet kicks as the particles.
+#include "config/scene_config.hpp"
+
+namespace capsim {
+
+class UpperPlate {
+ public:
+  UpperPlate(const PlateParams& params, double z0, double start_time)
+      : params_(params), z0_(z0), z_(z0), start_(start_time) {}
+
+  double z() const { return z_; }
+  double velocity() const { return v_; }  // m/s, +z up
+  double applied_force(double t) const;   // N, downward push of the drive (force drive)
+  // Moves the plate from t to t + dt (drift).
+  void drift(double t, double dt);
+  // Half kick of the force-driven plate under its current load.
+  void kick(double half_dt, double load, double t);
+  // Restores the state (restart).
+  void set_state(double z, double v) { z_ = z; v_ = v; }
+  bool force_driven() const { return params_.drive == PlateDrive::Force; }
+
+ private:
+  PlateParams params_;
+  double z0_, z_, v_ = 0.0, start_;
+};
+
+}  // namespace capsim

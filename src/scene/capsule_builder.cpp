@@ -1,0 +1,136 @@
+#include <array>
+#include <cmath>
+#include <unordered_map>
+
+#include "common/error.hpp"
+#include "scene/scene.hpp"
+#include "sph/lucy_kernel.hpp"
+
+namespace capsim {
+namespace {
+
+struct Site {
+  int ix, iy, iz;
+};
+
+std::int64_t site_key(int ix, int iy, int iz) {
+  constexpr std::int64_t base = 1 << 20;
+  return ((static_cast<std::int64_t>(ix) + base / 2) * base + (iy + base / 2)) * base + (iz + base / 2);
+}
+
+// True when some shell site lies closer than `clearance` to the core site.
+bool near_shell(const Site& f, int reach, double clearance_sq, double dl, double r_in, double tol) {
+  for (int dx = -reach; dx <= reach; ++dx)
+    for (int dy = -reach; dy <= reach; ++dy)
+      for (int dz = -reach; dz <= reach; ++dz) {
+        if (dl * dl * double(dx * dx + dy * dy + dz * dz) >= clearance_sq) continue;
+        const double x = f.ix + dx, y = f.iy + dy, z = f.iz + dz;
+        if (dl * std::sqrt(x * x + y * y + z * z) >= r_in - tol) return true;
+      }
+  return false;
+}
+
+// Lattice sites of the shell and of the core, in x-major order (spatially
+// local). Core sites closer than sigma to a shell site are left empty so that
+// the fluid starts force-free (no repulsion) at its rest density.
+void cut_sites(const SceneConfig& c, std::vector<Site>& shell, std::vector<Site>& fluid) {
+  const double dl = c.lattice.spacing;
+  const double r_out = 0.5 * c.capsule.outer_diameter, r_in = 0.5 * c.capsule.inner_diameter;
+  const double tol = 1e-9 * dl;  // sites exactly on a radius belong to the shell
+  const double clearance = c.repulsion.epsilon > 0 ? c.sigma() : 0.0;
+  const int reach = static_cast<int>(std::ceil(clearance / dl));
+  const int n = static_cast<int>(std::ceil(r_out / dl)) + 1;
+  for (int ix = -n; ix <= n; ++ix)
+    for (int iy = -n; iy <= n; ++iy)
+      for (int iz = -n; iz <= n; ++iz) {
+        const double r = dl * std::sqrt(double(ix * ix + iy * iy + iz * iz));
+        const Site site{ix, iy, iz};
+        if (r <= r_out + tol && r >= r_in - tol) shell.push_back(site);
+        else if (r < r_in - tol && !near_shell(site, reach, clearance * clearance, dl, r_in, tol))
+          fluid.push_back(site);
+      }
+}
+
+void bond_shell(const SceneConfig& c, const std::vector<Site>& sites, std::uint32_t first, Scene& s) {
+  std::unordered_map<std::int64_t, std::uint32_t> index;
+  index.reserve(sites.size() * 2);
+  for (std::size_t k = 0; k < sites.size(); ++k)
+    index[site_key(sites[k].ix, sites[k].iy, sites[k].iz)] = first + static_cast<std::uint32_t>(k);
+  // Half of the 6 nearest and 12 next-nearest offsets: each bond once.
+  static const std::array<std::array<int, 3>, 9> offsets = {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1},
+                                                             {1, 1, 0}, {1, -1, 0}, {1, 0, 1},
+                                                             {1, 0, -1}, {0, 1, 1}, {0, 1, -1}}};
+  const std::size_t n_offsets = c.shell.next_nearest_bonds ? 9 : 3;
+  for (std::size_t k = 0; k < sites.size(); ++k)
+    for (std::size_t o = 0; o < n_offsets; ++o) {
+      const auto& d = offsets[o];
+      auto it = index.find(site_key(sites[k].ix + d[0], sites[k].iy + d[1], sites[k].iz + d[2]));
+      if (it == index.end()) continue;
+      const std::uint32_t i = first + static_cast<std::uint32_t>(k), j = it->second;
+      s.bonds.add(i, j, (s.particles.position[i] - s.particles.position[j]).norm());
+    }
+}
+
+void add_plate(const SceneConfig& c, Kind kind, double contact_z, double outward, ParticleSystem& p) {
+  const double dl = c.lattice.spacing;
+  const int n = static_cast<int>(std::floor(c.plates.width / dl)) + 1;
+  const double half = 0.5 * (n - 1) * dl;
+  // Plate particles are never integrated; their mass is irrelevant but must be finite.
+  const double m = c.shell.particle_mass;
+  for (int layer = 0; layer < c.plates.layers; ++layer)
+    for (int ix = 0; ix < n; ++ix)
+      for (int iy = 0; iy < n; ++iy)
+        p.add(kind, Vec3(ix * dl - half, iy * dl - half, contact_z + outward * layer * dl), m);
+}
+
+}  // namespace
+
+double lattice_kernel_sum(double spacing, double support) {
+  const LucyKernel w(support);
+  const int n = static_cast<int>(std::ceil(support / spacing));
+  double sum = 0;
+  for (int i = -n; i <= n; ++i)
+    for (int j = -n; j <= n; ++j)
+      for (int k = -n; k <= n; ++k) sum += w.value(spacing * std::sqrt(double(i * i + j * j + k * k)));
+  return sum;
+}
+
+Scene build_scene(const SceneConfig& c) {
+  Scene s;
+  std::vector<Site> shell, fluid;
+  cut_sites(c, shell, fluid);
+  if (shell.empty()) throw Error("scene: the lattice has no shell sites; reduce lattice.spacing");
+  const double dl = c.lattice.spacing;
+  s.fluid_particle_mass = c.fluid.rest_density / lattice_kernel_sum(dl, c.support_radius());
+
+  auto& p = s.particles;
+  if (c.fluid.enabled)
+    for (const auto& f : fluid) p.add(Kind::Fluid, dl * Vec3(f.ix, f.iy, f.iz), s.fluid_particle_mass);
+  const auto first_shell = static_cast<std::uint32_t>(p.size());
+  double z_min = 0, z_max = 0;
+  for (const auto& q : shell) {
+    p.add(Kind::Shell, dl * Vec3(q.ix, q.iy, q.iz), c.shell.particle_mass);
+    z_min = std::min(z_min, dl * q.iz);
+    z_max = std::max(z_max, dl * q.iz);
+  }
+
+  // Plates start exactly at contact distance sigma from the outermost shell sites.
+  s.plates.lower_z = z_min - c.sigma();
+  s.plates.upper_z = z_max + c.sigma() + c.plates.clearance;
+  s.plates.areal_density = 1.0 / (dl * dl);
+  if (c.plates.model == PlateModel::Particles) {
+    add_plate(c, Kind::LowerPlate, s.plates.lower_z, -1.0, p);
+    add_plate(c, Kind::UpperPlate, s.plates.upper_z, +1.0, p);
+  }
+  p.finish();
+  bond_shell(c, shell, first_shell, s);
+  s.bonds.finalize(p.shell);
+
+  s.capsule_height = c.capsule.outer_diameter;
+  s.domain_half_width = c.run.domain_factor * 0.5 * c.capsule.outer_diameter;
+  s.domain_z_lo = s.plates.lower_z - (c.plates.layers + 2) * dl;
+  s.domain_z_hi = s.plates.upper_z + (c.plates.layers + 2) * dl;
+  return s;
+}
+
+}  // namespace capsim

@@ -1,0 +1,32 @@
+#pragma once
+// A built scene: particles, bonds and the plate geometry, ready to integrate.
+#include "config/scene_config.hpp"
+#include "lsm/bond_network.hpp"
+#include "particles/particle_system.hpp"
+
+namespace capsim {
+
+struct PlateGeometry {
+  double lower_z = 0;        // m, plane of the lower plate's contact layer (fixed)
+  double upper_z = 0;        // m, plane of the upper plate's contact layer (moves)
+  double areal_density = 0;  // 1/m^2, particles per area of one layer (analytic walls use it)
+};
+
+struct Scene {
+  ParticleSystem particles;
+  BondNetwork bonds;
+  PlateGeometry plates;
+  double fluid_particle_mass = 0;   // kg, rho0 / (lattice kernel sum)
+  double capsule_height = 0;        // m, H0: displacement is plate travel / H0
+  double domain_half_width = 0;     // m, lateral extent; beyond it particles leave
+  double domain_z_lo = 0, domain_z_hi = 0;  // m
+};
+
+// Cuts the capsule from a simple-cubic lattice of spacing dL centred on the
+// origin: shell sites with R_in <= |x| <= R_out, fluid sites with |x| < R_in.
+Scene build_scene(const SceneConfig& config);
+
+// Sum of W over a simple-cubic lattice around one site (self included), 1/m^3.
+double lattice_kernel_sum(double spacing, double support);
+
+}  // namespace capsim

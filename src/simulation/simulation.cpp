@@ -1,0 +1,342 @@
+#include "simulation/simulation.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "analysis/release.hpp"
+#include "common/error.hpp"
+#include "integrate/velocity_verlet.hpp"
+#include "lsm/bond_forces.hpp"
+#include "repulsion/shell_plate_repulsion.hpp"
+#include "repulsion/wall_repulsion.hpp"
+
+namespace capsim {
+namespace {
+
+double shell_height(const ParticleSystem& p) {
+  double lo = 1e300, hi = -1e300;
+  for (auto i = p.shell.begin; i < p.shell.end; ++i) {
+    lo = std::min(lo, p.position[i].z());
+    hi = std::max(hi, p.position[i].z());
+  }
+  return hi - lo;
+}
+
+SphParams sph_params(const SceneConfig& c, double fluid_mass) {
+  return {c.support_radius(), c.fluid.rest_density, c.fluid.sound_speed, c.alpha(), c.fluid.viscosity_b, fluid_mass};
+}
+
+}  // namespace
+
+Simulation::Simulation(const SceneConfig& config)
+    : config_(config),
+      scene_(build_scene(config)),
+      repulsion_(config.repulsion.epsilon, config.sigma(), config.repulsion.exponent_a, config.repulsion.exponent_b),
+      wall_(config.repulsion.epsilon, config.sigma(), config.repulsion.exponent_a, config.repulsion.exponent_b,
+            1.0 / (config.lattice.spacing * config.lattice.spacing)),
+      bond_{config.shell.kb()},
+      plate_(config.plates, scene_.plates.upper_z, config.settle.duration),
+      dt_control_(config.integrator.safety, config.integrator.dt_max, config.integrator.dt_min) {
+  ParticleSystem& p = scene_.particles;
+  const int threads = omp_get_max_threads();
+  acc_.resize(threads, p.size());
+  acc_.track_stiffness = config.integrator.mode == TimestepMode::Adaptive;
+  stiffness_.assign(p.size(), 0.0);
+  velocity_estimate_.assign(p.size(), Vec3::Zero());
+  if (p.fluid.size() > 0) {
+    sph_ = std::make_unique<SphFluid>(sph_params(config, scene_.fluid_particle_mass), threads, p.size());
+    coupling_ = std::make_unique<FluidSolidCoupling>(*sph_, repulsion_, config.coupling.no_slip);
+    for (auto i = p.fluid.begin; i < p.fluid.end; ++i) p.density[i] = config.fluid.rest_density;
+  }
+  for (auto i = p.upper_plate.begin; i < p.upper_plate.end; ++i) upper_plate_base_z_.push_back(p.position[i].z());
+  compression_start_ = config.settle.duration;
+  if (compression_start_ <= 0) {
+    compressing_ = true;
+    contact_gap_ = shell_height(p) + 2.0 * config.sigma();
+  }
+  neighbors_.configure(neighbor_plan(), p);
+  neighbors_.build(p);
+  compute_forces();
+  dt_ = config.integrator.mode == TimestepMode::Fixed ? config.integrator.dt
+                                                      : dt_control_.next(stability_limits(), 0.0);
+}
+
+NeighborPlan Simulation::neighbor_plan() const {
+  const SceneConfig& c = config_;
+  NeighborPlan plan;
+  const bool fluid = scene_.particles.fluid.size() > 0;
+  const bool plate_particles = c.plates.model == PlateModel::Particles;
+  const bool repel = c.repulsion.epsilon > 0;
+  plan.fluid_fluid = fluid;
+  plan.cutoff_ff = c.support_radius();
+  plan.fluid_solid = fluid;  // virtual particles always; repulsion when epsilon > 0
+  plan.cutoff_fs = std::max(c.support_radius(), repel ? c.sigma() : 0.0);
+  plan.shell_plate = plate_particles && repel;
+  plan.cutoff_sp = c.sigma();
+  plan.skin = c.integrator.skin_ratio * c.lattice.spacing;
+  const double w = scene_.domain_half_width;
+  plan.domain_lo = Vec3(-w, -w, scene_.domain_z_lo);
+  plan.domain_hi = Vec3(w, w, scene_.domain_z_hi);
+  return plan;
+}
+
+void Simulation::move_upper_plate_particles() {
+  ParticleSystem& p = scene_.particles;
+  const double shift = plate_.z() - scene_.plates.upper_z;
+  for (std::uint32_t k = 0; k < p.upper_plate.size(); ++k)
+    p.position[p.upper_plate.begin + k].z() = upper_plate_base_z_[k] + shift;
+}
+
+void Simulation::deactivate_escaped() {
+  ParticleSystem& p = scene_.particles;
+  const double w = scene_.domain_half_width;
+  for (auto i = p.fluid.begin; i < p.shell.end; ++i) {
+    if (!p.active[i]) continue;
+    const Vec3& x = p.position[i];
+    if (std::abs(x.x()) < w && std::abs(x.y()) < w && x.z() > scene_.domain_z_lo && x.z() < scene_.domain_z_hi)
+      continue;
+    p.active[i] = 0;
+    p.velocity[i] = Vec3::Zero();
+    // A shell particle that left takes its bonds with it.
+    if (p.kind[i] == Kind::Shell)
+      for (auto n = scene_.bonds.row_begin(i); n < scene_.bonds.row_end(i); ++n) {
+        const auto b = scene_.bonds.row_bond(n);
+        if (scene_.bonds.intact(b)) scene_.bonds.set_broken(b, step_, time_);
+      }
+  }
+}
+
+void Simulation::refresh_neighbors() {
+  const double t0 = omp_get_wtime();
+  if (neighbors_.needs_rebuild(scene_.particles)) {
+    deactivate_escaped();
+    neighbors_.build(scene_.particles);
+  }
+  times_.neighbor += omp_get_wtime() - t0;
+}
+
+void Simulation::step() {
+  ParticleSystem& p = scene_.particles;
+  const double t0 = omp_get_wtime();
+  const double half = 0.5 * dt_;
+  half_kick(p, half);
+  plate_.kick(half, loads_.upper, time_);
+  drift(p, dt_);
+  plate_.drift(time_, dt_);
+  move_upper_plate_particles();
+  time_ += dt_;
+  ++step_;
+  dt_min_used_ = step_ == 1 ? dt_ : std::min(dt_min_used_, dt_);
+  dt_max_used_ = std::max(dt_max_used_, dt_);
+  if (!compressing_ && time_ >= compression_start_) {
+    compressing_ = true;
+    contact_gap_ = shell_height(p) + 2.0 * config_.sigma();
+  }
+  const std::size_t broke = scene_.bonds.break_overstretched(p.position, config_.shell.break_ratio, step_, time_);
+  if (broke > 0 && first_break_step_ < 0) {
+    first_break_step_ = step_;
+    first_break_displacement_ = displacement();
+  }
+  estimate_velocity(p, half, plate_.velocity(), velocity_estimate_);
+  times_.integrate += omp_get_wtime() - t0;
+
+  refresh_neighbors();
+  compute_forces();
+
+  const double t1 = omp_get_wtime();
+  half_kick(p, half);
+  plate_.kick(half, loads_.upper, time_);
+  check_blow_up();
+  if (config_.integrator.mode == TimestepMode::Adaptive) dt_ = dt_control_.next(stability_limits(), dt_);
+  times_.integrate += omp_get_wtime() - t1;
+}
+
+void Simulation::compute_forces(std::uint32_t terms) {
+  ParticleSystem& p = scene_.particles;
+  std::fill(p.force.begin(), p.force.end(), Vec3::Zero());
+  std::fill(stiffness_.begin(), stiffness_.end(), 0.0);
+  acc_.potential_energy = 0;
+  ForceContext ctx{p, velocity_estimate_, neighbors_, scene_.bonds, plate_.z(), scene_.plates.lower_z};
+
+  double t = omp_get_wtime();
+  auto lap = [&](double& stage) {
+    const double now = omp_get_wtime();
+    stage += now - t;
+    t = now;
+  };
+  if (sph_ && (terms & (kTermSph | kTermCoupling))) sph_->compute_density(ctx);
+  lap(times_.density);
+  if (sph_ && (terms & kTermSph)) sph_->add_fluid_forces(ctx, acc_);
+  lap(times_.sph);
+  if (terms & kTermBonds) add_bond_forces(ctx, bond_, acc_);
+  lap(times_.bonds);
+  if (coupling_ && (terms & kTermCoupling)) coupling_->add_forces(ctx, acc_);
+  if (terms & kTermShellPlate) add_shell_plate_repulsion(ctx, repulsion_, acc_);
+  WallLoads walls;
+  const bool analytic = config_.plates.model == PlateModel::Wall;
+  if (analytic && (terms & kTermWalls) && repulsion_.active())
+    walls = add_wall_repulsion(ctx, wall_, config_.plates.layers, config_.lattice.spacing, acc_);
+  acc_.reduce(p, stiffness_);
+  lap(times_.repulsion);
+
+  if (config_.settle.gravity > 0 && (terms & kTermGravity))
+    for (auto i = p.fluid.begin; i < p.shell.end; ++i) p.force[i].z() -= p.mass[i] * config_.settle.gravity;
+  loads_ = PlateLoads{};
+  if (analytic) {
+    loads_ = {walls.on_upper, walls.on_lower, walls.stiffness_upper};
+  } else {
+    for (auto i = p.upper_plate.begin; i < p.upper_plate.end; ++i) {
+      loads_.upper += p.force[i].z();
+      loads_.upper_stiffness += stiffness_[i];
+    }
+    for (auto i = p.lower_plate.begin; i < p.lower_plate.end; ++i) loads_.lower += p.force[i].z();
+  }
+}
+
+double Simulation::potential_energy() {
+  acc_.track_energy = true;
+  compute_forces();
+  acc_.track_energy = false;
+  double gravity = 0;
+  const ParticleSystem& p = scene_.particles;
+  if (config_.settle.gravity > 0)
+    for (auto i = p.fluid.begin; i < p.shell.end; ++i) gravity += p.mass[i] * config_.settle.gravity * p.position[i].z();
+  return acc_.potential_energy + gravity;
+}
+
+double Simulation::kinetic_energy() const {
+  const ParticleSystem& p = scene_.particles;
+  double e = 0;
+  for (auto i = p.fluid.begin; i < p.shell.end; ++i)
+    if (p.active[i]) e += 0.5 * p.mass[i] * p.velocity[i].squaredNorm();
+  return e;
+}
+
+double Simulation::displacement() const {
+  if (!compressing_) return 0.0;
+  return (contact_gap_ - (plate_.z() - scene_.plates.lower_z)) / scene_.capsule_height;
+}
+
+StabilityLimits Simulation::stability_limits() const {
+  const ParticleSystem& p = scene_.particles;
+  double v_max = 0, a_max = 0, omega_sq = 0, rho_max = 0;
+  const auto end = static_cast<std::int64_t>(p.shell.end);
+#pragma omp parallel for schedule(static) reduction(max : v_max, a_max, omega_sq, rho_max)
+  for (std::int64_t i = p.fluid.begin; i < end; ++i) {
+    if (!p.active[i]) continue;
+    v_max = std::max(v_max, p.velocity[i].squaredNorm());
+    a_max = std::max(a_max, p.force[i].squaredNorm() / (p.mass[i] * p.mass[i]));
+    omega_sq = std::max(omega_sq, 2.0 * stiffness_[i] / p.mass[i]);
+    if (p.kind[i] == Kind::Fluid) rho_max = std::max(rho_max, p.density[i]);
+  }
+  if (plate_.force_driven()) omega_sq = std::max(omega_sq, 2.0 * loads_.upper_stiffness / config_.plates.mass);
+  StabilityLimits l;
+  const double length = p.fluid.size() ? config_.support_radius() : config_.lattice.spacing;
+  if (p.fluid.size()) {
+    const double x = rho_max / config_.fluid.rest_density;
+    const double c = config_.fluid.sound_speed * std::max(1.0, x * x * x);
+    l.acoustic = length / (c + std::sqrt(v_max));
+    const double nu = config_.alpha() * config_.support_radius() * config_.fluid.sound_speed / 8.0;
+    if (nu > 0) l.viscous = length * length / (8.0 * nu);
+  }
+  if (omega_sq > 0) l.stiffness = 2.0 / std::sqrt(omega_sq);
+  if (a_max > 0) l.force = std::sqrt(length / std::sqrt(a_max));
+  return l;
+}
+
+void Simulation::check_blow_up() {
+  const ParticleSystem& p = scene_.particles;
+  const double limit_sq = config_.integrator.max_speed * config_.integrator.max_speed;
+  std::int64_t bad = -1;
+  const auto end = static_cast<std::int64_t>(p.shell.end);
+#pragma omp parallel for schedule(static) reduction(min : bad)
+  for (std::int64_t i = p.fluid.begin; i < end; ++i) {
+    if (!p.active[i]) continue;
+    const double v_sq = p.velocity[i].squaredNorm();
+    if (!(v_sq <= limit_sq) && (bad < 0 || i < bad)) bad = i;
+  }
+  if (bad < 0) return;
+  throw Error(diagnose(static_cast<std::uint32_t>(bad)));
+}
+
+std::string Simulation::diagnose(std::uint32_t i) {
+  ParticleSystem& p = scene_.particles;
+  char head[512];
+  std::snprintf(head, sizeof head,
+                "blow-up at step %lld (t = %.6g s): %s particle %u at (%.4g, %.4g, %.4g) m has speed %.4g m/s "
+                "(integrator.max_speed = %.4g m/s); force on it by term:",
+                static_cast<long long>(step_), time_, kind_name(p.kind[i]), i, p.position[i].x(), p.position[i].y(),
+                p.position[i].z(), p.velocity[i].norm(), config_.integrator.max_speed);
+  std::string msg = head;
+  const std::vector<Vec3> saved = p.force;
+  double worst = -1;
+  std::string worst_name = "none";
+  for (ForceTerm term : {kTermSph, kTermCoupling, kTermBonds, kTermShellPlate, kTermWalls, kTermGravity}) {
+    compute_forces(term);
+    const double f = p.force[i].norm();
+    char part[128];
+    std::snprintf(part, sizeof part, " %s %.3g N;", term_name(term), f);
+    msg += part;
+    if (!(f <= worst)) {
+      worst = f;
+      worst_name = term_name(term);
+    }
+  }
+  p.force = saved;
+  return msg + " largest: " + worst_name;
+}
+
+std::string Simulation::stop_reason() const {
+  if (compressing_ && displacement() >= config_.run.end_displacement) return "reached run.end_displacement";
+  if (time_ >= config_.run.max_time) return "reached run.max_time";
+  if (config_.run.max_steps > 0 && step_ >= config_.run.max_steps) return "reached run.max_steps";
+  return "";
+}
+
+Observables Simulation::observe() const {
+  const ParticleSystem& p = scene_.particles;
+  Observables o;
+  o.step = step_;
+  o.time = time_;
+  o.dt = dt_;
+  o.plate_gap = plate_.z() - scene_.plates.lower_z;
+  o.displacement = displacement();
+  o.plate_force = loads_.upper;
+  o.lower_plate_force = loads_.lower;
+  o.broken_bonds = static_cast<std::int64_t>(scene_.bonds.broken_count());
+  o.kinetic_energy = kinetic_energy();
+  for (auto i = p.fluid.begin; i < p.shell.end; ++i)
+    if (p.active[i]) o.max_speed = std::max(o.max_speed, p.velocity[i].norm());
+  if (p.fluid.size() == 0) return o;
+  const ReleaseState release = classify_release(p, config_.lattice.spacing);
+  o.fluid_released_fraction = double(release.count) / double(p.fluid.size());
+  double p_sum = 0;
+  std::size_t inside = 0;
+  for (auto i = p.fluid.begin; i < p.fluid.end; ++i) {
+    if (release.released[i]) continue;
+    p_sum += p.pressure[i];
+    ++inside;
+    o.max_density_deviation =
+        std::max(o.max_density_deviation, std::abs(p.density[i] / config_.fluid.rest_density - 1.0));
+  }
+  o.mean_fluid_pressure = inside ? p_sum / double(inside) : 0.0;
+  return o;
+}
+
+void Simulation::restore(double time, std::int64_t step, double dt, double plate_z, double plate_v,
+                         double contact_gap) {
+  time_ = time;
+  step_ = step;
+  dt_ = dt;
+  plate_.set_state(plate_z, plate_v);
+  move_upper_plate_particles();
+  contact_gap_ = contact_gap;
+  compressing_ = time_ >= compression_start_;
+  neighbors_.build(scene_.particles);
+  compute_forces();
+}
+
+}  // namespace capsim

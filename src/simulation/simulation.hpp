@@ -1,0 +1,99 @@
+#pragma once
+// One capsule compression: the scene, its force terms, the integrator and the
+// plate drive. step() advances one timestep; observe() measures.
+#include <memory>
+#include <string>
+
+#include "analysis/observables.hpp"
+#include "config/scene_config.hpp"
+#include "coupling/fluid_solid_coupling.hpp"
+#include "forces/force_accumulator.hpp"
+#include "integrate/timestep_control.hpp"
+#include "lsm/harmonic_bond.hpp"
+#include "neighbor/neighbor_lists.hpp"
+#include "plates/upper_plate.hpp"
+#include "repulsion/repulsive_pair.hpp"
+#include "repulsion/repulsive_wall.hpp"
+#include "scene/scene.hpp"
+#include "simulation/force_terms.hpp"
+#include "simulation/stage_times.hpp"
+#include "sph/sph_fluid.hpp"
+
+namespace capsim {
+
+struct PlateLoads {
+  double upper = 0;            // N, +z force of the particles on the upper plate
+  double lower = 0;            // N
+  double upper_stiffness = 0;  // N/m
+};
+
+class Simulation {
+ public:
+  explicit Simulation(const SceneConfig& config);
+
+  void step();
+  Observables observe() const;
+  // Why the run should stop now ("" while it should go on).
+  std::string stop_reason() const;
+
+  // Forces of the chosen terms at the current state (diagnostics, tests).
+  void compute_forces(std::uint32_t terms = kAllTerms);
+  double potential_energy();  // J, all terms (recomputes forces)
+  double kinetic_energy() const;
+
+  const SceneConfig& config() const { return config_; }
+  const Scene& scene() const { return scene_; }
+  Scene& mutable_scene() { return scene_; }
+  ParticleSystem& particles() { return scene_.particles; }
+  const ParticleSystem& particles() const { return scene_.particles; }
+  const BondNetwork& bonds() const { return scene_.bonds; }
+  const UpperPlate& upper_plate() const { return plate_; }
+  const PlateLoads& loads() const { return loads_; }
+  const NeighborLists& neighbors() const { return neighbors_; }
+  const StageTimes& times() const { return times_; }
+  StageTimes& times() { return times_; }
+  double time() const { return time_; }
+  std::int64_t step_count() const { return step_; }
+  double dt() const { return dt_; }
+  double dt_min_used() const { return dt_min_used_; }
+  double dt_max_used() const { return dt_max_used_; }
+  std::int64_t first_break_step() const { return first_break_step_; }
+  double first_break_displacement() const { return first_break_displacement_; }
+  double displacement() const;
+  double contact_gap() const { return contact_gap_; }
+  StabilityLimits stability_limits() const;
+  // Restores time, step, dt and the plate state (restart).
+  void restore(double time, std::int64_t step, double dt, double plate_z, double plate_v, double contact_gap);
+
+ private:
+  NeighborPlan neighbor_plan() const;
+  void refresh_neighbors();
+  void deactivate_escaped();
+  void move_upper_plate_particles();
+  void check_blow_up();
+  std::string diagnose(std::uint32_t i);
+
+  SceneConfig config_;
+  Scene scene_;
+  NeighborLists neighbors_;
+  std::unique_ptr<SphFluid> sph_;
+  std::unique_ptr<FluidSolidCoupling> coupling_;
+  RepulsivePair repulsion_;
+  RepulsiveWall wall_;
+  HarmonicBond bond_;
+  UpperPlate plate_;
+  TimestepController dt_control_;
+  ForceAccumulator acc_;
+  std::vector<double> stiffness_;        // N/m per particle
+  std::vector<Vec3> velocity_estimate_;  // m/s
+  std::vector<double> upper_plate_base_z_;
+  PlateLoads loads_;
+  StageTimes times_;
+  double time_ = 0, dt_ = 0, dt_min_used_ = 0, dt_max_used_ = 0;
+  double compression_start_ = 0, contact_gap_ = 0;
+  bool compressing_ = false;
+  std::int64_t step_ = 0, first_break_step_ = -1;
+  double first_break_displacement_ = -1;
+};
+
+}  // namespace capsim

@@ -1,0 +1,90 @@
+#include "sph/sph_fluid.hpp"
+
+namespace capsim {
+
+SphFluid::SphFluid(const SphParams& params, int threads, std::size_t n)
+    : params_(params),
+      kernel_(params.support),
+      eos_(params.rest_density, params.sound_speed),
+      visc_{params.alpha, params.support, params.viscosity_b} {
+  density_buffers_.resize(threads, n, 0.0);
+}
+
+void SphFluid::compute_density(const ForceContext& ctx) {
+  ParticleSystem& p = ctx.particles;
+  const PairList& ff = ctx.neighbors.fluid_fluid();
+  const PairList& fs = ctx.neighbors.fluid_solid();
+  const double h_sq = kernel_.support() * kernel_.support();
+  const double m = params_.fluid_mass;
+  const IndexRange fluid = p.fluid;
+#pragma omp parallel
+  {
+    std::vector<double>& buf = density_buffers_.of(ForceAccumulator::thread());
+#pragma omp for schedule(static)
+    for (std::int64_t k = 0; k < std::int64_t(fluid.size()); ++k) {
+      const auto i = fluid.begin + static_cast<std::uint32_t>(k);
+      if (!p.active[i]) continue;
+      const Vec3 xi = p.position[i];
+      double rho_i = m * kernel_.value(0.0);
+      for (std::uint32_t n = ff.begin(i); n < ff.end(i); ++n) {
+        const std::uint32_t j = ff.neighbor[n];
+        const double r_sq = (xi - p.position[j]).squaredNorm();
+        if (r_sq >= h_sq) continue;
+        const double w = m * kernel_.value(std::sqrt(r_sq));
+        rho_i += w;
+        buf[j] += w;
+      }
+      if (fs.enabled)
+        for (std::uint32_t n = fs.begin(i); n < fs.end(i); ++n) {
+          const double r_sq = (xi - p.position[fs.neighbor[n]]).squaredNorm();
+          if (r_sq < h_sq) rho_i += m * kernel_.value(std::sqrt(r_sq));
+        }
+      buf[i] += rho_i;
+    }
+#pragma omp for schedule(static)
+    for (std::int64_t k = 0; k < std::int64_t(fluid.size()); ++k)
+      if (p.active[fluid.begin + k]) p.density[fluid.begin + k] = 0.0;
+    density_buffers_.reduce_into(p.density, fluid.begin, fluid.end);
+#pragma omp for schedule(static)
+    for (std::int64_t k = 0; k < std::int64_t(fluid.size()); ++k) {
+      const auto i = fluid.begin + k;
+      p.pressure[i] = eos_.pressure(p.density[i]);
+    }
+  }
+}
+
+void SphFluid::add_fluid_forces(const ForceContext& ctx, ForceAccumulator& acc) const {
+  const ParticleSystem& p = ctx.particles;
+  const PairList& ff = ctx.neighbors.fluid_fluid();
+  const auto& v = ctx.velocity_estimate;
+  const double h_sq = kernel_.support() * kernel_.support();
+  const double m = params_.fluid_mass, c_sum = 2.0 * eos_.sound_speed();
+  const IndexRange fluid = p.fluid;
+#pragma omp parallel
+  {
+    std::vector<Vec3>& buf = acc.force.of(ForceAccumulator::thread());
+#pragma omp for schedule(static)
+    for (std::int64_t k = 0; k < std::int64_t(fluid.size()); ++k) {
+      const auto i = fluid.begin + static_cast<std::uint32_t>(k);
+      if (!p.active[i]) continue;
+      const Vec3 xi = p.position[i], vi = v[i];
+      const double pi_i = p.pressure[i] / (p.density[i] * p.density[i]);
+      Vec3 fi = Vec3::Zero();
+      for (std::uint32_t n = ff.begin(i); n < ff.end(i); ++n) {
+        const std::uint32_t j = ff.neighbor[n];
+        const Vec3 d = xi - p.position[j];
+        const double r_sq = d.squaredNorm();
+        if (r_sq >= h_sq) continue;
+        const double g = kernel_.gradient_over_r(std::sqrt(r_sq));
+        const double visc = visc_.pi((vi - v[j]).dot(d), r_sq, c_sum, p.density[i] + p.density[j]);
+        const double pj = p.pressure[j] / (p.density[j] * p.density[j]);
+        const Vec3 f = (-m * m * (pi_i + pj + visc) * g) * d;
+        fi += f;
+        buf[j] -= f;
+      }
+      buf[i] += fi;
+    }
+  }
+}
+
+}  // namespace capsim
