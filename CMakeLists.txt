@@ -44,6 +44,11 @@ target_link_libraries(capsim_core PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen ${HDF5
 
 add_executable(capsim src/app/main.cpp)
 target_link_libraries(capsim PRIVATE capsim_core)
+if(EXISTS ${PROJECT_SOURCE_DIR}/render/CMakeLists.txt)
+  add_subdirectory(render)
+  target_link_libraries(capsim PRIVATE capsim_render)
+  target_compile_definitions(capsim PRIVATE CAPSIM_WITH_RENDER)
+endif()
 
 if(CAPSIM_BUILD_TESTS)
   enable_testing()

@@ -9,6 +9,9 @@
 #include "common/error.hpp"
 #include "config/scene_config.hpp"
 #include "scene/scene.hpp"
+#ifdef CAPSIM_WITH_RENDER
+#include "render_command.hpp"
+#endif
 
 namespace po = boost::program_options;
 using namespace capsim;
@@ -20,6 +23,7 @@ const char* kUsage =
     "commands:\n"
     "  run [SCENE] [--set k=v]... -o OUTDIR [--threads N] [--quiet]   compress a capsule\n"
     "  check [SCENE] [--set k=v]...       validate a scene and print its particle counts\n"
+    "  render RUN.h5 [options] -o out.png     draw a frame (capsim render --help)\n"
     "  config-doc                         print the scene key reference (docs/config.md)\n"
     "  --version\n"
     "Without SCENE the built-in defaults are used (the paper's validation scene).\n";
@@ -73,6 +77,9 @@ int main(int argc, char** argv) {
   try {
     if (cmd == "run") return cmd_run(argc - 1, argv + 1);
     if (cmd == "check") return cmd_check(argc - 1, argv + 1);
+#ifdef CAPSIM_WITH_RENDER
+    if (cmd == "render") return render_main(argc - 1, argv + 1);
+#endif
     if (cmd == "config-doc") {
       std::fputs(config_reference_markdown().c_str(), stdout);
       return 0;
