@@ -11,6 +11,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(CAPSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CAPSIM_NATIVE "Tune for the build machine (-march=native)" OFF)
 option(CAPSIM_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(CAPSIM_WITH_RENDER "Build the OSMesa renderer (render/)" ON)
 
 if(CMAKE_BUILD_TYPE STREQUAL "Release")
   # -O3 without -ffast-math: results must not depend on re-association.
@@ -44,7 +45,7 @@ target_link_libraries(capsim_core PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen ${HDF5
 
 add_executable(capsim src/app/main.cpp)
 target_link_libraries(capsim PRIVATE capsim_core)
-if(EXISTS ${PROJECT_SOURCE_DIR}/render/CMakeLists.txt)
+if(CAPSIM_WITH_RENDER AND EXISTS ${PROJECT_SOURCE_DIR}/render/CMakeLists.txt)
   add_subdirectory(render)
   target_link_libraries(capsim PRIVATE capsim_render)
   target_compile_definitions(capsim PRIVATE CAPSIM_WITH_RENDER)

@@ -81,8 +81,9 @@ void read_plates(KeyReader& r, SceneConfig& c) {
   auto& p = c.plates;
   p.model = r.choice<PlateModel>("plates.model", PlateModel::Particles,
                                  {{"particles", PlateModel::Particles}, {"wall", PlateModel::Wall}},
-                                 "Plates as particle layers (as the paper) or as analytic walls (the same "
-                                 "Eq. 12 integrated over the plate plane; cheaper).");
+                                 "Plates as particle layers (as the paper) or as analytic walls (Eq. 12 at "
+                                 "the normal distance; no plate particles, cheaper; same work within 5 %, "
+                                 "tests/plates_test.cpp).");
   p.drive = r.choice<PlateDrive>("plates.drive", PlateDrive::Displacement,
                                  {{"displacement", PlateDrive::Displacement}, {"force", PlateDrive::Force}},
                                  "Upper plate at constant speed, or a rigid body under a force ramp.");
@@ -90,6 +91,8 @@ void read_plates(KeyReader& r, SceneConfig& c) {
   p.mass = r.number("plates.mass", 1e-12, "kg", Range::positive(), "Upper plate mass (force drive).");
   p.force_rate = r.number("plates.force_rate", 10.0, "N/s", Range::positive(),
                           "Applied downward force on the upper plate grows as force_rate x t (force drive).");
+  p.max_force = r.optional_number("plates.max_force", "N", Range::positive(), "unset (no cap)",
+                                  "Force drive: the applied force stops growing at this value.");
   p.damping_time = r.number("plates.damping_time", 0.0, "s", Range::non_negative(),
                             "Force drive: plate velocity relaxes to zero with this time (0: undamped).");
   p.width = r.number("plates.width", 50e-6, "m", Range::positive(), "Side of the square particle plates.");

@@ -6,7 +6,8 @@ namespace capsim {
 
 double UpperPlate::applied_force(double t) const {
   if (!force_driven()) return 0.0;
-  return params_.force_rate * std::max(0.0, t - start_);
+  const double f = params_.force_rate * std::max(0.0, t - start_);
+  return params_.max_force ? std::min(f, *params_.max_force) : f;
 }
 
 void UpperPlate::drift(double t, double dt) {

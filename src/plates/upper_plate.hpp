@@ -2,7 +2,7 @@
 // Motion of the rigid upper plate (the lower plate is fixed).
 // Displacement drive: z(t) = z0 - speed * (t - t_start) for t > t_start, exactly.
 // Force drive: a rigid body of mass M under the capsule's load L(t) (N, +z) and
-// an applied downward force F(t) = force_rate * (t - t_start):
+// an applied downward force F(t) = min(force_rate * (t - t_start), max_force):
 //   M dv/dt = L - F(t) - M v / tau        (tau = damping_time; no damping term when 0)
 // integrated with the same velocity-Verlet kicks as the particles.
 #include "config/scene_config.hpp"

@@ -1,6 +1,6 @@
 #pragma once
-// Analytic plates: every fluid and shell particle feels the layer-integrated
-// Eq. 12 (repulsion/repulsive_wall.hpp) from each plate layer within sigma.
+// Analytic plates: every fluid and shell particle feels the wall law
+// (repulsion/repulsive_wall.hpp) from each plate layer within sigma.
 // Returns the z force the particles exert on each plate (N, +z up).
 #include "forces/force_accumulator.hpp"
 #include "forces/force_context.hpp"

@@ -73,8 +73,11 @@ void bond_shell(const SceneConfig& c, const std::vector<Site>& sites, std::uint3
 
 void add_plate(const SceneConfig& c, Kind kind, double contact_z, double outward, ParticleSystem& p) {
   const double dl = c.lattice.spacing;
-  const int n = static_cast<int>(std::floor(c.plates.width / dl)) + 1;
-  const double half = 0.5 * (n - 1) * dl;
+  // Plate sites share the capsule lattice's x-y registry (integer multiples of
+  // dL), so each contacting shell particle meets one plate particle head-on.
+  const int half_sites = static_cast<int>(std::floor(0.5 * c.plates.width / dl));
+  const int n = 2 * half_sites + 1;
+  const double half = half_sites * dl;
   // Plate particles are never integrated; their mass is irrelevant but must be finite.
   const double m = c.shell.particle_mass;
   for (int layer = 0; layer < c.plates.layers; ++layer)

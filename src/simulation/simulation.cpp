@@ -35,8 +35,7 @@ Simulation::Simulation(const SceneConfig& config)
     : config_(config),
       scene_(build_scene(config)),
       repulsion_(config.repulsion.epsilon, config.sigma(), config.repulsion.exponent_a, config.repulsion.exponent_b),
-      wall_(config.repulsion.epsilon, config.sigma(), config.repulsion.exponent_a, config.repulsion.exponent_b,
-            1.0 / (config.lattice.spacing * config.lattice.spacing)),
+      wall_(repulsion_),
       bond_{config.shell.kb()},
       plate_(config.plates, scene_.plates.upper_z, config.settle.duration),
       dt_control_(config.integrator.safety, config.integrator.dt_max, config.integrator.dt_min) {

@@ -50,6 +50,7 @@ class Simulation {
   const UpperPlate& upper_plate() const { return plate_; }
   const PlateLoads& loads() const { return loads_; }
   const NeighborLists& neighbors() const { return neighbors_; }
+  bool has_fluid_solver() const { return sph_ != nullptr; }
   const StageTimes& times() const { return times_; }
   StageTimes& times() { return times_; }
   double time() const { return time_; }

@@ -1,0 +1,100 @@
+// Whole-system checks: rest state, energy conservation, determinism,
+// momentum balance, mass accounting when fluid leaves.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "simulation/simulation.hpp"
+#include "test_support.hpp"
+
+using namespace capsim;
+
+TEST(Dynamics, FilledCapsuleAtRestStaysAtRest) {
+  // Plate held 5 um away; 3000 adaptive steps (~9 us). Bounds: the boundary
+  // fluid's 2 % density deficit relaxes with speeds far below c0 = 1.1 m/s.
+  Simulation sim(test::config_with(test::coarse({"plates.clearance=5e-6", "plates.speed=1e-6"})));
+  double v_max = 0, dev_max = 0;
+  for (int k = 0; k < 3000; ++k) {
+    sim.step();
+    if (k % 100 == 0) {
+      const Observables o = sim.observe();
+      v_max = std::max(v_max, o.max_speed);
+      dev_max = std::max(dev_max, o.max_density_deviation);
+    }
+  }
+  EXPECT_LT(v_max, 0.01);   // m/s
+  EXPECT_LT(dev_max, 0.03);
+  EXPECT_EQ(sim.bonds().broken_count(), 0u);
+  EXPECT_EQ(sim.loads().upper, 0.0);
+}
+
+TEST(Dynamics, UndampedSpringNetworkConservesEnergy) {
+  // Empty shell, no contact, random velocities; velocity Verlet at fixed
+  // dt = 5e-11 s (omega dt ~ 0.02): total energy within 1e-3 of its start.
+  Simulation sim(test::config_with(test::coarse({"fluid.enabled=false", "plates.model=wall", "plates.clearance=1e-5",
+                                                 "plates.speed=1e-6", "integrator.timestep=fixed",
+                                                 "integrator.dt=5e-11", "shell.break_ratio=10"})));
+  std::mt19937 rng(1);
+  std::normal_distribution<double> g(0.0, 0.02);
+  ParticleSystem& p = sim.particles();
+  for (auto i = p.shell.begin; i < p.shell.end; ++i) p.velocity[i] = Vec3(g(rng), g(rng), g(rng));
+  const double e0 = sim.kinetic_energy() + sim.potential_energy();
+  double worst = 0;
+  for (int k = 1; k <= 4000; ++k) {
+    sim.step();
+    if (k % 200 == 0) worst = std::max(worst, std::abs(sim.kinetic_energy() + sim.potential_energy() - e0));
+  }
+  EXPECT_GT(sim.potential_energy(), 0.1 * e0);  // energy really moved into the springs
+  EXPECT_LT(worst, 1e-3 * e0);
+}
+
+TEST(Dynamics, SameInputAndThreadsGiveIdenticalResults) {
+  auto run = [] {
+    Simulation sim(test::config_with(test::coarse({"plates.speed=2", "shell.break_ratio=1.03"})));
+    for (int k = 0; k < 1500; ++k) sim.step();
+    return std::make_pair(sim.particles().position, sim.bonds().broken_count());
+  };
+  const auto a = run(), b = run();
+  EXPECT_GT(a.second, 0u);  // the case is not trivial: bonds broke
+  EXPECT_EQ(a.second, b.second);
+  ASSERT_EQ(a.first.size(), b.first.size());
+  for (std::size_t i = 0; i < a.first.size(); ++i) ASSERT_EQ(a.first[i], b.first[i]) << "particle " << i;
+}
+
+TEST(Dynamics, InternalForcesBalanceThePlates) {
+  // Newton's third law for the whole system: the forces on all particles,
+  // plate particles included, sum to zero (gravity off).
+  Simulation sim(test::config_with(test::coarse({"plates.speed=1"})));
+  for (int k = 0; k < 2500; ++k) sim.step();
+  ASSERT_GT(sim.loads().upper, 0.0);
+  Vec3 total = Vec3::Zero();
+  for (const auto& f : sim.particles().force) total += f;
+  EXPECT_LT(total.norm(), 1e-9 * sim.loads().upper);
+}
+
+TEST(Dynamics, FluidThatLeavesTheDomainIsCountedAsReleased) {
+  // A brittle shell crushed fast in a small domain: fluid escapes between the
+  // plates and leaves. No particle is lost from the books and each one that
+  // left counts as released.
+  Simulation sim(test::config_with(test::coarse({"plates.model=wall", "plates.speed=2", "shell.break_ratio=1.03",
+                                                 "run.domain_factor=1.3", "run.end_displacement=0.8"})));
+  const double mass0 = [&] {
+    double m = 0;
+    for (auto i = sim.particles().fluid.begin; i < sim.particles().fluid.end; ++i) m += sim.particles().mass[i];
+    return m;
+  }();
+  while (sim.stop_reason().empty()) sim.step();
+  const ParticleSystem& p = sim.particles();
+  std::size_t gone = 0;
+  double mass = 0;
+  for (auto i = p.fluid.begin; i < p.fluid.end; ++i) {
+    gone += !p.active[i];
+    mass += p.mass[i];
+  }
+  EXPECT_GT(gone, 0u);
+  EXPECT_EQ(mass, mass0);
+  const Observables o = sim.observe();
+  EXPECT_GE(o.fluid_released_fraction * double(p.fluid.size()), double(gone));
+  EXPECT_LE(o.fluid_released_fraction, 1.0);
+}

@@ -1,0 +1,63 @@
+#pragma once
+// Shared helpers for the test suites: small scenes, hand-built particle sets.
+#include <omp.h>
+
+#include <string>
+#include <vector>
+
+#include "config/scene_config.hpp"
+#include "forces/force_accumulator.hpp"
+#include "lsm/bond_network.hpp"
+#include "neighbor/neighbor_lists.hpp"
+#include "particles/particle_system.hpp"
+
+namespace capsim::test {
+
+// A scene from built-in defaults plus overrides ("section.key=value").
+inline SceneConfig config_with(const std::vector<std::string>& overrides) {
+  ConfigSource src = ConfigSource::empty("test");
+  for (const auto& o : overrides) src.apply_override(o);
+  return load_scene_config(src);
+}
+
+// A coarse capsule (about 1.7k shell, 1.5k fluid particles) that runs in seconds.
+inline std::vector<std::string> coarse(std::vector<std::string> extra = {}) {
+  std::vector<std::string> o{"lattice.spacing=1.6e-6", "output.frame_interval=1e-5",
+                             "output.observable_interval=1e-6"};
+  o.insert(o.end(), extra.begin(), extra.end());
+  return o;
+}
+
+inline const BondNetwork kNoBonds{};
+
+// Particles placed by hand, with neighbour lists over a box around them.
+struct ManualSystem {
+  ParticleSystem p;
+  NeighborLists lists;
+  ForceAccumulator acc;
+  std::vector<double> stiffness;
+  std::vector<Vec3> vest;
+
+  void finish(double cutoff, double box = 1e-4) {
+    p.finish();
+    NeighborPlan plan;
+    plan.fluid_fluid = plan.fluid_solid = plan.shell_plate = true;
+    plan.cutoff_ff = plan.cutoff_fs = plan.cutoff_sp = cutoff;
+    plan.skin = 0.1 * cutoff;
+    plan.domain_lo = Vec3::Constant(-box);
+    plan.domain_hi = Vec3::Constant(box);
+    lists.configure(plan, p);
+    lists.build(p);
+    acc.resize(omp_get_max_threads(), p.size());
+    acc.track_stiffness = true;
+    stiffness.assign(p.size(), 0.0);
+    vest = p.velocity;
+  }
+  void zero() {
+    std::fill(p.force.begin(), p.force.end(), Vec3::Zero());
+    std::fill(stiffness.begin(), stiffness.end(), 0.0);
+    acc.potential_energy = 0;
+  }
+};
+
+}  // namespace capsim::test
