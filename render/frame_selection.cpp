@@ -1,5 +1,6 @@
 #include "frame_selection.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -64,6 +65,22 @@ std::size_t frame_at_displacement(double target, const std::vector<double>& disp
   }
   if (best == displacement.size())
     throw Error("--displacement: the run file has no /observables/displacement_percent to select a frame by");
+  // Beyond the run's range by more than the spacing of its frames: the nearest frame would mislead.
+  double lo = displacement[best], hi = lo, gap = 0.0, prev = std::nan("");
+  for (double d : displacement) {
+    if (std::isnan(d)) continue;
+    lo = std::min(lo, d);
+    hi = std::max(hi, d);
+    if (!std::isnan(prev)) gap = std::max(gap, std::abs(d - prev));
+    prev = d;
+  }
+  const double tolerance = std::max(0.01, gap);
+  if (target < lo - tolerance || target > hi + tolerance) {
+    char msg[160];
+    std::snprintf(msg, sizeof msg, "--displacement %.4g: outside the run, whose frames span %.4g to %.4g of H0", target,
+                  lo, hi);
+    throw Error(msg);
+  }
   return best;
 }
 

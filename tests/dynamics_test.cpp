@@ -98,3 +98,33 @@ TEST(Dynamics, FluidThatLeavesTheDomainIsCountedAsReleased) {
   EXPECT_GE(o.fluid_released_fraction * double(p.fluid.size()), double(gone));
   EXPECT_LE(o.fluid_released_fraction, 1.0);
 }
+
+TEST(Dynamics, BondDashpotDissipatesAndConservesMomentum) {
+  Simulation sim(test::config_with(test::coarse({"fluid.enabled=false", "plates.model=wall", "plates.clearance=1e-5",
+                                                 "plates.speed=1e-6", "integrator.timestep=fixed",
+                                                 "integrator.dt=5e-11", "shell.damping_ratio=0.2"})));
+  std::mt19937 rng(4);
+  std::normal_distribution<double> g(0.0, 0.02);
+  ParticleSystem& p = sim.particles();
+  for (auto i = p.shell.begin; i < p.shell.end; ++i) p.velocity[i] = Vec3(g(rng), g(rng), g(rng));
+  auto momentum = [&] {
+    Vec3 m = Vec3::Zero();
+    for (auto i = p.shell.begin; i < p.shell.end; ++i) m += p.mass[i] * p.velocity[i];
+    return m;
+  };
+  const Vec3 m0 = momentum();
+  double previous = sim.kinetic_energy() + sim.potential_energy();
+  const double e0 = previous;
+  for (int block = 0; block < 10; ++block) {
+    for (int k = 0; k < 200; ++k) sim.step();
+    const double e = sim.kinetic_energy() + sim.potential_energy();
+    EXPECT_LT(e, previous) << "block " << block;
+    previous = e;
+  }
+  EXPECT_LT(previous, 0.8 * e0);
+  // The lower plate touches the shell and may push along z only.
+  double scale = 0;
+  for (auto i = p.shell.begin; i < p.shell.end; ++i) scale += p.mass[i] * 0.02;
+  const Vec3 dm = momentum() - m0;
+  EXPECT_LT(std::hypot(dm.x(), dm.y()), 1e-10 * scale);
+}

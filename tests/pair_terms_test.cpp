@@ -23,7 +23,7 @@ double central(const std::function<double(double)>& u, double r, double e) { ret
 }  // namespace
 
 TEST(HarmonicBond, ForceIsMinusEnergyGradient) {
-  const HarmonicBond bond{4.67};
+  const HarmonicBond bond{4.67, 0.0};
   const double r0 = 1.07e-6;
   for (double r : {0.8 * r0, 0.99 * r0, 1.1 * r0, 1.3 * r0}) {
     const double fd = -central([&](double x) { return bond.energy(x, r0); }, r, 1e-12);

@@ -61,6 +61,9 @@ void read_shell(KeyReader& r, SceneConfig& c) {
   s.break_ratio = r.number("shell.break_ratio", 1.2, "1", Range::above(1.0),
                            "A bond breaks for good when its length exceeds break_ratio x its own r0.");
   s.particle_mass = r.number("shell.particle_mass", 2.7e-15, "kg", Range::positive(), "Mass of a shell particle.");
+  s.damping_ratio = r.number("shell.damping_ratio", 0.0, "1", Range::non_negative(),
+                             "Dashpot along each bond as a fraction of one bond's critical damping "
+                             "(not in the paper; 0 = undamped as the paper).");
   s.next_nearest_bonds = r.boolean("shell.next_nearest_bonds", true,
                                    "Bond next-nearest (sqrt 2 dL) shell neighbours as well as nearest ones.");
 }

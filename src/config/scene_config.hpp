@@ -38,6 +38,7 @@ struct ShellParams {
   double break_ratio = 1.2;                // -, a bond breaks when r > break_ratio * r0
   double particle_mass = 2.7e-15;          // kg
   bool next_nearest_bonds = true;          // -, bond sqrt(2) dL neighbours too
+  double damping_ratio = 0.0;              // -, bond dashpot as a fraction of critical (not in the paper)
   double kb() const;                       // N/m, resolved spring constant
 };
 

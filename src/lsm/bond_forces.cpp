@@ -15,7 +15,7 @@ void add_bond_forces(const ForceContext& ctx, const HarmonicBond& bond, ForceAcc
 #pragma omp for schedule(static)
     for (std::int64_t k = 0; k < std::int64_t(shell.size()); ++k) {
       const auto i = shell.begin + static_cast<std::uint32_t>(k);
-      const Vec3 xi = p.position[i];
+      const Vec3 xi = p.position[i], vi = ctx.velocity_estimate[i];
       Vec3 fi = Vec3::Zero();
       int intact = 0;
       for (std::uint32_t n = bonds.row_begin(i); n < bonds.row_end(i); ++n) {
@@ -24,7 +24,9 @@ void add_bond_forces(const ForceContext& ctx, const HarmonicBond& bond, ForceAcc
         const std::uint32_t j = bonds.i(b) == i ? bonds.j(b) : bonds.i(b);
         const Vec3 d = xi - p.position[j];
         const double r = d.norm();
-        fi += bond.force_over_r(r, bonds.r0(b)) * d;
+        double s = bond.force_over_r(r, bonds.r0(b));
+        if (bond.gamma > 0) s += bond.damping_over_r(d, vi - ctx.velocity_estimate[j], r);
+        fi += s * d;
         ++intact;
         if (acc.track_energy) energy.local() += 0.5 * bond.energy(r, bonds.r0(b));  // each bond is seen twice
       }

@@ -36,7 +36,8 @@ Simulation::Simulation(const SceneConfig& config)
       scene_(build_scene(config)),
       repulsion_(config.repulsion.epsilon, config.sigma(), config.repulsion.exponent_a, config.repulsion.exponent_b),
       wall_(repulsion_),
-      bond_{config.shell.kb()},
+      bond_{config.shell.kb(), HarmonicBond::gamma_for(config.shell.damping_ratio, config.shell.kb(),
+                                                       config.shell.particle_mass)},
       plate_(config.plates, scene_.plates.upper_z, config.settle.duration),
       dt_control_(config.integrator.safety, config.integrator.dt_max, config.integrator.dt_min) {
   ParticleSystem& p = scene_.particles;

@@ -1,0 +1,28 @@
+#include "frame_renderer.hpp"
+
+#include "colormap.hpp"
+#include "overlay.hpp"
+#include "sphere_list.hpp"
+
+namespace capsim::render {
+
+FrameRenderer::FrameRenderer(const std::string& font_path) : font_(font_path) {}
+
+Image FrameRenderer::render(const Frame& frame, const FrameRequest& r) {
+  const Layout layout = make_layout(font_, r.size.width, r.size.height, r.title, r.scale, r.show);
+  SphereStyle style{r.scale, r.show, std::nullopt, r.radius};
+  if (r.view == View::Cutaway)
+    style.clip = ClipPlane{r.camera.center.value_or(capsule_centre(frame)), r.camera.normal.normalized()};
+  const std::vector<Sphere> spheres = build_spheres(frame, style);
+  const double aspect = double(layout.scene.w) / layout.scene.h;
+  const Camera camera = frame_camera(r.view, r.camera, r.framed, sphere_box(spheres), aspect);
+  const int s = r.supersample;
+  const Rect viewport{layout.scene.x * s, layout.scene.y * s, layout.scene.w * s, layout.scene.h * s};
+  const auto& pixels =
+      pipeline_.draw(spheres, camera, r.size.width * s, r.size.height * s, viewport, palette::kBackground);
+  Image img = downsample_rgba(pixels, r.size.width, r.size.height, s);
+  draw_overlay(img, font_, layout, r.title, r.scale, r.show);
+  return img;
+}
+
+}  // namespace capsim::render
