@@ -1,10 +1,26 @@
 #include "frame_renderer.hpp"
 
+#include <algorithm>
+
 #include "colormap.hpp"
 #include "overlay.hpp"
 #include "sphere_list.hpp"
 
 namespace capsim::render {
+
+namespace {
+
+// Nearest first: hidden fragments then fail the depth test and skip their
+// writes (llvmpipe still shades them, as the shader writes gl_FragDepth).
+// The stable sort keeps ties in file order, so the image is reproducible.
+void sort_front_to_back(std::vector<Sphere>& spheres, const Camera& camera) {
+  const Eigen::RowVector4f z = camera.view.row(2);
+  std::stable_sort(spheres.begin(), spheres.end(), [&](const Sphere& a, const Sphere& b) {
+    return z.dot(Eigen::Vector4f(a.x, a.y, a.z, 1)) > z.dot(Eigen::Vector4f(b.x, b.y, b.z, 1));
+  });
+}
+
+}  // namespace
 
 FrameRenderer::FrameRenderer(const std::string& font_path) : font_(font_path) {}
 
@@ -13,9 +29,10 @@ Image FrameRenderer::render(const Frame& frame, const FrameRequest& r) {
   SphereStyle style{r.scale, r.show, std::nullopt, r.radius};
   if (r.view == View::Cutaway)
     style.clip = ClipPlane{r.camera.center.value_or(capsule_centre(frame)), r.camera.normal.normalized()};
-  const std::vector<Sphere> spheres = build_spheres(frame, style);
+  std::vector<Sphere> spheres = build_spheres(frame, style);
   const double aspect = double(layout.scene.w) / layout.scene.h;
   const Camera camera = frame_camera(r.view, r.camera, r.framed, sphere_box(spheres), aspect);
+  sort_front_to_back(spheres, camera);
   const int s = r.supersample;
   const Rect viewport{layout.scene.x * s, layout.scene.y * s, layout.scene.w * s, layout.scene.h * s};
   const auto& pixels =

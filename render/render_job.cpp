@@ -1,5 +1,6 @@
 #include "render_job.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -48,6 +49,13 @@ void fit_sequence(const RenderOptions& o, const RunReader& run, const std::vecto
   req.scale = make_scale(req.scale.field, o.range, range);
 }
 
+double seconds_since(std::chrono::steady_clock::time_point& t) {
+  const auto now = std::chrono::steady_clock::now();
+  const double s = std::chrono::duration<double>(now - t).count();
+  t = now;
+  return s;
+}
+
 }  // namespace
 
 void run_render_job(const RenderOptions& o) {
@@ -66,14 +74,24 @@ void run_render_job(const RenderOptions& o) {
   req.size = o.size;
   req.supersample = o.supersample;
   req.radius = 0.5 * run.info().lattice_spacing * o.radius_scale;
+  auto clock = std::chrono::steady_clock::now();
   fit_sequence(o, run, frames, req);
-
+  const double fit_s = seconds_since(clock);
   FrameRenderer renderer(o.font);
+  if (o.verbose)
+    std::fprintf(stderr, "renderer: %s; scale and framing %.3f s, context %.3f s\n", renderer.gl_renderer().c_str(),
+                 fit_s, seconds_since(clock));
   for (std::size_t index : frames) {
     const Frame frame = run.read(index);
+    const double read_s = seconds_since(clock);
     req.title = o.title.value_or(automatic_title(run.info(), frame));
     const std::string path = output.path_for(index);
-    write_png(path, renderer.render(frame, req));
+    const Image img = renderer.render(frame, req);
+    const double render_s = seconds_since(clock);
+    write_png(path, img);
+    if (o.verbose)
+      std::fprintf(stderr, "frame %zu: read %.3f s, render %.3f s, png %.3f s\n", index, read_s, render_s,
+                   seconds_since(clock));
     if (!o.quiet) std::printf("wrote %s (frame %zu)\n", path.c_str(), index);
   }
 }

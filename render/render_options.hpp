@@ -63,6 +63,7 @@ struct RenderOptions {
   std::optional<std::string> title;      // nullopt: automatic; "" for none
   std::string font;
   bool quiet = false;
+  bool verbose = false;                  // renderer name and stage times on stderr
 };
 
 }  // namespace capsim::render

@@ -49,7 +49,7 @@ h5::Handle open_required(hid_t file, const std::string& run, const std::string& 
 }  // namespace
 
 RunReader::RunReader(const std::string& path, FrameNeeds needs) : path_(resolve_run_path(path)), needs_(needs) {
-  if (H5Fis_accessible(path_.c_str(), H5P_DEFAULT) <= 0)
+  if (H5Fis_hdf5(path_.c_str()) <= 0)
     throw Error(path_ + ": not a readable HDF5 file (truncated or not a capsim run file?)");
   file_ = h5::open_file_readonly(path_);
   info_.path = path_;

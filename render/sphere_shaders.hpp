@@ -2,8 +2,9 @@
 // GLSL 4.50 sources of the sphere impostors. Each sphere is one instanced
 // quad placed in front of it (towards the camera); the fragment shader
 // intersects the view ray with the exact sphere, shades it and writes its
-// depth. The quad is never behind the surface, so depth only grows
-// (depth_greater), which lets llvmpipe keep its early depth test.
+// depth. The quad is never behind the surface, so depth only grows; the
+// shader says so (depth_greater) for drivers that then keep early depth
+// testing (llvmpipe 22 does not, which makes fragments the main cost).
 namespace capsim::render::shaders {
 
 inline constexpr const char* kSphereVertex = R"(#version 450 core
@@ -70,10 +71,13 @@ void main() {
   }
   vec3 n = (hit - v_centre) / v_radius;
   float diffuse = max(dot(n, u_light), 0.0);
-  float specular = pow(max(dot(n, normalize(u_light - ray)), 0.0), 48.0);
-  o_colour = vec4(v_colour * (0.32 + 0.68 * diffuse) + vec3(0.22 * specular), 1.0);
-  vec4 clip = u_projection * vec4(hit, 1.0);
-  gl_FragDepth = 0.5 * (clip.z / clip.w) + 0.5;
+  float s = max(dot(n, normalize(u_light - ray)), 0.0);
+  s *= s; s *= s; s *= s; s *= s; s *= s;  // s^32: a narrow highlight without pow()
+  o_colour = vec4(v_colour * (0.32 + 0.68 * diffuse) + vec3(0.22 * s), 1.0);
+  // Window depth from the projection's z and w rows (w = 1 or -z).
+  float clip_z = u_projection[2][2] * hit.z + u_projection[3][2];
+  float clip_w = u_orthographic != 0 ? 1.0 : -hit.z;
+  gl_FragDepth = 0.5 * (clip_z / clip_w) + 0.5;
 }
 )";
 

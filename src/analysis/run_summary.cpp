@@ -10,6 +10,12 @@ void RunSummary::record(const Observables& o) {
     displacement_at_peak_ = o.displacement;
   }
   released_ = o.fluid_released_fraction;
+  const bool ruptured = has_fluid_ ? o.fluid_released_fraction > kRuptureFraction
+                                   : double(o.broken_bonds) > kRuptureFraction * double(bonds_total_);
+  if (ruptured && rupture_displacement_ < 0) {
+    rupture_displacement_ = o.displacement;
+    rupture_force_ = o.plate_force;
+  }
   ++rows_;
 }
 
@@ -29,6 +35,10 @@ nlohmann::json RunSummary::to_json(const Simulation& sim, double wall_seconds, i
   j["first_break_displacement"] = sim.first_break_step() >= 0 ? nlohmann::json(sim.first_break_displacement())
                                                               : nlohmann::json(nullptr);
   j["first_break_step"] = sim.first_break_step();
+  const bool ruptured = rupture_displacement_ >= 0;
+  j["rupture_displacement"] = ruptured ? nlohmann::json(rupture_displacement_) : nlohmann::json(nullptr);
+  j["rupture_force_N"] = ruptured ? nlohmann::json(rupture_force_) : nlohmann::json(nullptr);
+  j["rupture_criterion"] = has_fluid_ ? "fluid released > 1 %" : "bonds broken > 1 %";
   j["bonds_broken"] = sim.bonds().broken_count();
   j["bonds_total"] = sim.bonds().size();
   j["fluid_released_fraction"] = released_;

@@ -1,6 +1,9 @@
 #pragma once
 // The numbers a run reports in summary.json, accumulated from its
 // observable rows (peak force, displacement at peak) and its final state.
+// Rupture is the first row at which more than 1 % of the fluid is outside
+// the shell; for an empty shell, the first row with more than 1 % of the
+// bonds broken.
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -15,13 +18,18 @@ inline constexpr long kPaperShellParticles = 5604;
 
 class RunSummary {
  public:
+  RunSummary(std::size_t bonds_total, bool has_fluid) : bonds_total_(bonds_total), has_fluid_(has_fluid) {}
   void record(const Observables& o);
+  static constexpr double kRuptureFraction = 0.01;
   nlohmann::json to_json(const Simulation& sim, double wall_seconds, int threads, const std::string& status) const;
   double peak_force() const { return peak_force_; }
   double displacement_at_peak() const { return displacement_at_peak_; }
 
  private:
+  std::size_t bonds_total_;
+  bool has_fluid_;
   double peak_force_ = 0, displacement_at_peak_ = 0, released_ = 0;
+  double rupture_displacement_ = -1, rupture_force_ = 0;
   std::int64_t rows_ = 0;
 };
 

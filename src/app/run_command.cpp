@@ -27,6 +27,7 @@ class RunOutputs {
  public:
   RunOutputs(const fs::path& dir, const Simulation& sim, const RunOptions& o)
       : dir_(dir), h5_(dir / "run.h5", sim, {o.scene, o.threads}), csv_((dir / "observables.csv").string()),
+        summary_(sim.bonds().size(), sim.particles().fluid.size() > 0),
         frame_interval_(sim.config().output.frame_interval),
         observable_interval_(sim.config().output.observable_interval) {}
 

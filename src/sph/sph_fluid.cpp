@@ -59,32 +59,24 @@ void SphFluid::add_fluid_forces(const ForceContext& ctx, ForceAccumulator& acc) 
   const auto& v = ctx.velocity_estimate;
   const double h_sq = kernel_.support() * kernel_.support();
   const double m = params_.fluid_mass, c_sum = 2.0 * eos_.sound_speed();
-  const IndexRange fluid = p.fluid;
-#pragma omp parallel
-  {
-    std::vector<Vec3>& buf = acc.force.of(ForceAccumulator::thread());
-#pragma omp for schedule(static)
-    for (std::int64_t k = 0; k < std::int64_t(fluid.size()); ++k) {
-      const auto i = fluid.begin + static_cast<std::uint32_t>(k);
-      if (!p.active[i]) continue;
-      const Vec3 xi = p.position[i], vi = v[i];
-      const double pi_i = p.pressure[i] / (p.density[i] * p.density[i]);
-      Vec3 fi = Vec3::Zero();
-      for (std::uint32_t n = ff.begin(i); n < ff.end(i); ++n) {
-        const std::uint32_t j = ff.neighbor[n];
-        const Vec3 d = xi - p.position[j];
-        const double r_sq = d.squaredNorm();
-        if (r_sq >= h_sq) continue;
-        const double g = kernel_.gradient_over_r(std::sqrt(r_sq));
-        const double visc = visc_.pi((vi - v[j]).dot(d), r_sq, c_sum, p.density[i] + p.density[j]);
-        const double pj = p.pressure[j] / (p.density[j] * p.density[j]);
-        const Vec3 f = (-m * m * (pi_i + pj + visc) * g) * d;
-        fi += f;
-        buf[j] -= f;
-      }
-      buf[i] += fi;
+  acc.for_each_owner(p, p.fluid, [&](std::uint32_t i, ForceAccumulator::ThreadView& t) {
+    const Vec3 xi = p.position[i], vi = v[i];
+    const double pi_i = p.pressure[i] / (p.density[i] * p.density[i]);
+    Vec3 fi = Vec3::Zero();
+    for (std::uint32_t n = ff.begin(i); n < ff.end(i); ++n) {
+      const std::uint32_t j = ff.neighbor[n];
+      const Vec3 d = xi - p.position[j];
+      const double r_sq = d.squaredNorm();
+      if (r_sq >= h_sq) continue;
+      const double g = kernel_.gradient_over_r(std::sqrt(r_sq));
+      const double visc = visc_.pi((vi - v[j]).dot(d), r_sq, c_sum, p.density[i] + p.density[j]);
+      const double pj = p.pressure[j] / (p.density[j] * p.density[j]);
+      const Vec3 f = (-m * m * (pi_i + pj + visc) * g) * d;
+      fi += f;
+      t.force[j] -= f;
     }
-  }
+    t.force[i] += fi;
+  });
 }
 
 }  // namespace capsim
