@@ -1,6 +1,9 @@
 #include "neighbor/neighbor_lists.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
+#include <cstring>
 
 namespace capsim {
 
@@ -16,15 +19,28 @@ void NeighborLists::configure(const NeighborPlan& plan, const ParticleSystem& p)
   sp_.enabled = plan.shell_plate && p.lower_plate.size() + p.upper_plate.size() > 0;
   ff_.owners = fs_.owners = p.fluid;
   sp_.owners = p.shell;
+  scratch_.resize(static_cast<std::size_t>(omp_get_max_threads()));
 }
 
 void NeighborLists::build(const ParticleSystem& p) {
   grid_.fill(p);
+  auto sq = [&](double c) { return (c + plan_.skin) * (c + plan_.skin); };
   const IndexRange solids{p.shell.begin, p.upper_plate.end};
   const IndexRange plates{p.lower_plate.begin, p.upper_plate.end};
-  if (ff_.enabled) build_list(p, ff_, p.fluid, plan_.cutoff_ff + plan_.skin, true);
-  if (fs_.enabled) build_list(p, fs_, solids, plan_.cutoff_fs + plan_.skin, false);
-  if (sp_.enabled) build_list(p, sp_, plates, plan_.cutoff_sp + plan_.skin, false);
+  Sweep fluid;
+  if (ff_.enabled) fluid.lists[0] = &ff_;
+  if (fs_.enabled) fluid.lists[1] = &fs_;
+  fluid.candidates = {p.fluid, solids};
+  fluid.cutoff_sq = {sq(plan_.cutoff_ff), sq(plan_.cutoff_fs)};
+  fluid.half = {true, false};
+  if (ff_.enabled || fs_.enabled) sweep(p, fluid);
+  if (sp_.enabled) {
+    Sweep shell;
+    shell.lists[0] = &sp_;
+    shell.candidates[0] = plates;
+    shell.cutoff_sq[0] = sq(plan_.cutoff_sp);
+    sweep(p, shell);
+  }
   reference_ = p.position;
   ++builds_;
 }
@@ -39,44 +55,54 @@ bool NeighborLists::needs_rebuild(const ParticleSystem& p) const {
   return moved != 0;
 }
 
-// Two passes (count, then fill) so that rows are written in parallel without
-// locks and come out in the same order for any thread count.
-void NeighborLists::build_list(const ParticleSystem& p, PairList& list, IndexRange candidates, double cutoff,
-                               bool half) {
-  const double rc_sq = cutoff * cutoff;
-  const auto& dims = grid_.dims();
-  const IndexRange owners = list.owners;
-  list.offset.assign(owners.size() + 1, 0);
-
-  auto visit = [&](std::uint32_t i, auto&& emit) {
-    if (!p.active[i]) return;
-    const Vec3& xi = p.position[i];
-    const auto c = grid_.cell_of(xi);
-    for (int z = std::max(0, c[2] - 1); z <= std::min(dims[2] - 1, c[2] + 1); ++z)
-      for (int y = std::max(0, c[1] - 1); y <= std::min(dims[1] - 1, c[1] + 1); ++y)
-        for (int x = std::max(0, c[0] - 1); x <= std::min(dims[0] - 1, c[0] + 1); ++x) {
-          const int cell = grid_.index(x, y, z);
-          for (std::uint32_t k = grid_.start(cell); k < grid_.start(cell + 1); ++k) {
-            const std::uint32_t j = grid_.particle(k);
-            if (!candidates.contains(j) || (half && j <= i)) continue;
-            if ((p.position[j] - xi).squaredNorm() < rc_sq) emit(j);
-          }
-        }
-  };
-
+// Each thread sweeps a contiguous block of owners into its own scratch rows;
+// the blocks are then concatenated in thread order, so rows come out in owner
+// order whatever the thread count.
+void NeighborLists::sweep(const ParticleSystem& p, const Sweep& s) {
+  const IndexRange owners = (s.lists[0] ? s.lists[0] : s.lists[1])->owners;
   const auto n_owners = static_cast<std::int64_t>(owners.size());
-#pragma omp parallel for schedule(static)
-  for (std::int64_t k = 0; k < n_owners; ++k) {
-    std::uint32_t count = 0;
-    visit(owners.begin + static_cast<std::uint32_t>(k), [&](std::uint32_t) { ++count; });
-    list.offset[k + 1] = count;
+  for (PairList* list : s.lists)
+    if (list) list->offset.assign(owners.size() + 1, 0);
+  const auto& dims = grid_.dims();
+  const int threads = static_cast<int>(scratch_.size());
+#pragma omp parallel num_threads(threads)
+  {
+    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+    const std::int64_t k0 = n_owners * t / nt, k1 = n_owners * (t + 1) / nt;
+    auto& local = scratch_[static_cast<std::size_t>(t)];
+    for (auto& v : local) v.clear();
+    for (std::int64_t k = k0; k < k1; ++k) {
+      const std::uint32_t i = owners.begin + static_cast<std::uint32_t>(k);
+      if (!p.active[i]) continue;
+      const Vec3 xi = p.position[i];
+      const auto c = grid_.cell_of(xi);
+      for (int z = std::max(0, c[2] - 1); z <= std::min(dims[2] - 1, c[2] + 1); ++z)
+        for (int y = std::max(0, c[1] - 1); y <= std::min(dims[1] - 1, c[1] + 1); ++y)
+          for (int x = std::max(0, c[0] - 1); x <= std::min(dims[0] - 1, c[0] + 1); ++x) {
+            const int cell = grid_.index(x, y, z);
+            for (std::uint32_t q = grid_.start(cell); q < grid_.start(cell + 1); ++q) {
+              const std::uint32_t j = grid_.particle(q);
+              for (int l = 0; l < 2; ++l) {
+                if (!s.lists[l] || !s.candidates[l].contains(j) || (s.half[l] && j <= i)) continue;
+                if ((p.position[j] - xi).squaredNorm() < s.cutoff_sq[l]) {
+                  local[l].push_back(j);
+                  ++s.lists[l]->offset[k + 1];
+                }
+              }
+            }
+          }
+    }
   }
-  for (std::int64_t k = 0; k < n_owners; ++k) list.offset[k + 1] += list.offset[k];
-  list.neighbor.resize(list.offset.back());
-#pragma omp parallel for schedule(static)
-  for (std::int64_t k = 0; k < n_owners; ++k) {
-    std::uint32_t at = list.offset[k];
-    visit(owners.begin + static_cast<std::uint32_t>(k), [&](std::uint32_t j) { list.neighbor[at++] = j; });
+  for (int l = 0; l < 2; ++l) {
+    PairList* list = s.lists[l];
+    if (!list) continue;
+    for (std::int64_t k = 0; k < n_owners; ++k) list->offset[k + 1] += list->offset[k];
+    list->neighbor.resize(list->offset.back());
+    std::size_t at = 0;
+    for (const auto& local : scratch_) {
+      std::memcpy(list->neighbor.data() + at, local[l].data(), local[l].size() * sizeof(std::uint32_t));
+      at += local[l].size();
+    }
   }
 }
 

@@ -4,7 +4,10 @@
 //   fluid_fluid  (SPH)                 owners fluid,  j fluid with j > i (half list)
 //   fluid_solid  (SPH virtual + Eq.12) owners fluid,  j shell or plate particle
 //   shell_plate  (Eq. 12)              owners shell,  j plate particle
+// One sweep of the 27 neighbouring cells per owner fills all of its lists.
 // Rebuilt when some particle has moved more than half the skin.
+#include <array>
+
 #include "neighbor/cell_grid.hpp"
 #include "neighbor/pair_list.hpp"
 
@@ -29,12 +32,21 @@ class NeighborLists {
   long builds() const { return builds_; }
 
  private:
-  void build_list(const ParticleSystem& p, PairList& list, IndexRange candidates, double cutoff, bool half);
+  // Up to two lists sharing one owner range and one cell sweep.
+  struct Sweep {
+    std::array<PairList*, 2> lists{nullptr, nullptr};
+    std::array<IndexRange, 2> candidates{};
+    std::array<double, 2> cutoff_sq{0, 0};
+    std::array<bool, 2> half{false, false};
+  };
+  void sweep(const ParticleSystem& p, const Sweep& s);
 
   NeighborPlan plan_;
   CellGrid grid_;
   PairList ff_, fs_, sp_;
   std::vector<Vec3> reference_;
+  // Per-thread scratch kept between builds (no allocation once warm).
+  std::vector<std::array<std::vector<std::uint32_t>, 2>> scratch_;
   long builds_ = 0;
 };
 
