@@ -2,7 +2,18 @@ find_package(GTest REQUIRED)
 file(GLOB CAPSIM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(capsim_tests ${CAPSIM_TEST_SOURCES})
 target_link_libraries(capsim_tests PRIVATE capsim_core GTest::gtest GTest::gtest_main)
+if(TARGET capsim_render)
+  target_link_libraries(capsim_tests PRIVATE capsim_render)
+endif()
 target_compile_definitions(capsim_tests PRIVATE CAPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                 CAPSIM_BINARY="$<TARGET_FILE:capsim>")
 include(GoogleTest)
 gtest_discover_tests(capsim_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2")
+
+# capsim against LAMMPS (Debian's lmp) on the empty shell: scripts/lammps_crosscheck.py states the tolerance.
+find_program(LAMMPS_EXECUTABLE lmp)
+if(LAMMPS_EXECUTABLE)
+  add_test(NAME lammps_crosscheck
+           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/lammps_crosscheck.py --check
+                   --capsim $<TARGET_FILE:capsim> --lmp ${LAMMPS_EXECUTABLE})
+endif()

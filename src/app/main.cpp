@@ -8,6 +8,7 @@
 #include "capsim/version.hpp"
 #include "common/error.hpp"
 #include "config/scene_config.hpp"
+#include "lammps/lammps_export.hpp"
 #include "scene/scene.hpp"
 #ifdef CAPSIM_WITH_RENDER
 #include "render_command.hpp"
@@ -24,6 +25,7 @@ const char* kUsage =
     "  run [SCENE] [--set k=v]... -o OUTDIR [--threads N] [--quiet]   compress a capsule\n"
     "  check [SCENE] [--set k=v]...       validate a scene and print its particle counts\n"
     "  render RUN.h5 [options] -o out.png     draw a frame (capsim render --help)\n"
+    "  export-lammps [SCENE] [--set k=v]... -o DIR   LAMMPS data file + input script of the scene\n"
     "  config-doc                         print the scene key reference (docs/config.md)\n"
     "  --version\n"
     "Without SCENE the built-in defaults are used (the paper's validation scene).\n";
@@ -66,6 +68,19 @@ int cmd_check(int argc, char** argv) {
   return 0;
 }
 
+int cmd_export_lammps(int argc, char** argv) {
+  std::string scene, dir;
+  std::vector<std::string> sets;
+  po::options_description opts("export-lammps options");
+  opts.add_options()("scene", po::value(&scene), "scene file")("set", po::value(&sets)->composing(), "override")(
+      "output,o", po::value(&dir)->required(), "output directory");
+  parse(argc, argv, opts);
+  const LammpsExport e = export_lammps(load_scene_file(scene, sets), dir);
+  std::printf("wrote %s and %s (%zu bond types); run: cd %s && lmp -in in.capsule [-var steps N] (default %ld)\n",
+              e.data_file.c_str(), e.input_file.c_str(), e.bond_types, dir.c_str(), e.default_steps);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -77,6 +92,7 @@ int main(int argc, char** argv) {
   try {
     if (cmd == "run") return cmd_run(argc - 1, argv + 1);
     if (cmd == "check") return cmd_check(argc - 1, argv + 1);
+    if (cmd == "export-lammps") return cmd_export_lammps(argc - 1, argv + 1);
 #ifdef CAPSIM_WITH_RENDER
     if (cmd == "render") return render_main(argc - 1, argv + 1);
 #endif

@@ -1,0 +1,151 @@
+#include "lammps/lammps_export.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+
+#include "common/error.hpp"
+#include "scene/scene.hpp"
+
+namespace capsim {
+namespace {
+
+namespace fs = std::filesystem;
+
+// LAMMPS atom types: 1 shell, 2 lower plate, 3 upper plate, 4 fluid.
+int lammps_type(Kind k) {
+  switch (k) {
+    case Kind::Shell: return 1;
+    case Kind::LowerPlate: return 2;
+    case Kind::UpperPlate: return 3;
+    case Kind::Fluid: return 4;
+  }
+  return 0;
+}
+
+// Bond types by rest length (rounded to 1e-6 relative), in increasing r0.
+std::map<long long, int> bond_types(const BondNetwork& bonds, double spacing, std::vector<double>& r0_of_type) {
+  std::map<long long, int> types;
+  for (std::size_t b = 0; b < bonds.size(); ++b) types.emplace(std::llround(bonds.r0(b) / spacing * 1e6), 0);
+  int next = 1;
+  for (auto& [key, type] : types) {
+    type = next++;
+    r0_of_type.push_back(double(key) * 1e-6 * spacing);
+  }
+  return types;
+}
+
+// mie/cut's prefactor C = (a/(a-b)) (a/b)^(b/(a-b)); lj/cut is the case a=12, b=6 (C = 4).
+double mie_prefactor(double a, double b) { return (a / (a - b)) * std::pow(a / b, b / (a - b)); }
+
+void write_data(const Scene& s, const SceneConfig& c, const std::string& path, const std::map<long long, int>& types) {
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (!f) throw Error(path + ": cannot write");
+  const ParticleSystem& p = s.particles;
+  const double w = s.domain_half_width;
+  std::fprintf(f, "LAMMPS data file written by capsim export-lammps (SI units)\n\n%zu atoms\n%zu bonds\n%d atom types\n"
+                  "%zu bond types\n\n%.10e %.10e xlo xhi\n%.10e %.10e ylo yhi\n%.10e %.10e zlo zhi\n\nMasses\n\n",
+               p.size(), s.bonds.size(), p.fluid.size() > 0 ? 4 : 3, types.size(), -w, w, -w, w, s.domain_z_lo,
+               s.domain_z_hi);
+  std::fprintf(f, "1 %.10e\n2 %.10e\n3 %.10e\n", c.shell.particle_mass, c.shell.particle_mass, c.shell.particle_mass);
+  if (p.fluid.size() > 0) std::fprintf(f, "4 %.10e\n", s.fluid_particle_mass);
+  const bool sph = p.fluid.size() > 0;
+  // atom_style bond: id mol type x y z; hybrid bond sph adds rho esph cv after the coordinates.
+  std::fprintf(f, "\nAtoms # %s\n\n", sph ? "hybrid" : "bond");
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec3& x = p.position[i];
+    if (sph)
+      std::fprintf(f, "%zu %d %.12e %.12e %.12e 1 %.10e 0 1\n", i + 1, lammps_type(p.kind[i]), x.x(), x.y(), x.z(),
+                   c.fluid.rest_density);
+    else
+      std::fprintf(f, "%zu 1 %d %.12e %.12e %.12e\n", i + 1, lammps_type(p.kind[i]), x.x(), x.y(), x.z());
+  }
+  std::fprintf(f, "\nBonds\n\n");
+  for (std::size_t b = 0; b < s.bonds.size(); ++b)
+    std::fprintf(f, "%zu %d %u %u\n", b + 1, types.at(std::llround(s.bonds.r0(b) / c.lattice.spacing * 1e6)),
+                 s.bonds.i(b) + 1, s.bonds.j(b) + 1);
+  std::fclose(f);
+}
+
+void write_pair_styles(std::FILE* f, const SceneConfig& c, bool sph) {
+  const double a = c.repulsion.exponent_a, b = c.repulsion.exponent_b, sigma = c.sigma();
+  const bool lj = a == 12 && b == 6;
+  const double eps = c.repulsion.epsilon / (lj ? 4.0 : mie_prefactor(a, b));
+  const std::string rep = lj ? "lj/cut" : "mie/cut";
+  auto rep_coeff = [&](int i, int j) {
+    if (lj) std::fprintf(f, "pair_coeff %d %d %s %.10e %.10e %.10e\n", i, j, sph ? "lj/cut" : "", eps, sigma, sigma);
+    else std::fprintf(f, "pair_coeff %d %d %s %.10e %.10e %g %g %.10e\n", i, j, sph ? "mie/cut" : "", eps, sigma, a, b,
+                      sigma);
+  };
+  if (!sph) {
+    std::fprintf(f, "pair_style %s %.10e\npair_coeff * * 0.0 %.10e%s\n", rep.c_str(), sigma, sigma,
+                 lj ? "" : " 12 6");
+  } else {
+    const double h = c.support_radius();
+    std::fprintf(f, "pair_style hybrid/overlay sph/rhosum 1 sph/taitwater %s %.10e\n", rep.c_str(), sigma);
+    std::fprintf(f, "pair_coeff 4 4 sph/rhosum %.10e\n", h);
+    std::fprintf(f, "pair_coeff 4 4 sph/taitwater %.10e %.10e %.10e %.10e\n", c.fluid.rest_density,
+                 c.fluid.sound_speed, c.alpha(), h);
+    std::fprintf(f, "pair_coeff * * %s 0.0 %.10e%s\n", rep.c_str(), sigma, lj ? "" : " 12 6");
+    for (int plate : {1, 2, 3}) rep_coeff(plate, 4);
+  }
+  rep_coeff(1, 2);
+  rep_coeff(1, 3);
+  std::fprintf(f, "pair_modify shift no\n");
+}
+
+void write_input(const SceneConfig& c, const Scene& s, const std::string& path, const std::string& data_name,
+                 const std::vector<double>& r0_of_type, long steps) {
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (!f) throw Error(path + ": cannot write");
+  const bool sph = s.particles.fluid.size() > 0;
+  std::fprintf(f, "# capsim export-lammps: %s\n# Run: lmp -in %s [-var steps N]\n", c.name.c_str(),
+               fs::path(path).filename().c_str());
+  std::fprintf(f, "units si\ndimension 3\nboundary f f f\natom_style %s\n", sph ? "hybrid bond sph" : "bond");
+  std::fprintf(f, "atom_modify map array\nread_data %s\nvariable steps index %ld\n", data_name.c_str(), steps);
+  write_pair_styles(f, c, sph);
+  std::fprintf(f, "bond_style harmonic\n");
+  for (std::size_t t = 0; t < r0_of_type.size(); ++t)
+    std::fprintf(f, "bond_coeff %zu %.10e %.10e\n", t + 1, c.shell.kb(), r0_of_type[t]);
+  // bond/break needs the 1-2 pairs in the neighbour lists (special lj 0 1 1).
+  std::fprintf(f, "special_bonds lj 0 1 1\n");
+  std::fprintf(f, "neighbor %.10e bin\nneigh_modify every 1 delay 0 check yes\n",
+               c.integrator.skin_ratio * c.lattice.spacing);
+  std::fprintf(f, "group shell type 1\ngroup lower type 2\ngroup upper type 3\n");
+  if (sph) std::fprintf(f, "group fluid type 4\nfix fluid_sph fluid sph\n");
+  std::fprintf(f, "fix shell_nve shell nve\nfix drive upper move linear 0 0 %.10e\n", -c.plates.speed);
+  for (std::size_t t = 0; t < r0_of_type.size(); ++t)
+    std::fprintf(f, "fix break%zu shell bond/break 1 %zu %.10e\n", t + 1, t + 1, c.shell.break_ratio * r0_of_type[t]);
+  std::fprintf(f, "compute plate_fz upper reduce sum fz\nthermo_style custom step time c_plate_fz\n"
+                  "thermo_modify norm no lost ignore format float %%.10e\nthermo %ld\ntimestep %.10e\nrun ${steps}\n",
+               std::max(1L, steps / 100), c.integrator.dt);
+  std::fclose(f);
+}
+
+}  // namespace
+
+LammpsExport export_lammps(const SceneConfig& c, const std::string& directory) {
+  if (c.plates.drive != PlateDrive::Displacement)
+    throw Error("export-lammps: plates.drive = force has no LAMMPS equivalent here; use displacement");
+  if (c.plates.model != PlateModel::Particles)
+    throw Error("export-lammps: plates.model = wall has no LAMMPS equivalent here; use particles");
+  if (c.shell.damping_ratio > 0) throw Error("export-lammps: shell.damping_ratio > 0 has no LAMMPS equivalent here");
+  std::error_code ec;
+  fs::create_directories(directory, ec);
+  if (ec) throw Error(directory + ": cannot create (" + ec.message() + ")");
+  const Scene s = build_scene(c);
+  std::vector<double> r0_of_type;
+  const auto types = bond_types(s.bonds, c.lattice.spacing, r0_of_type);
+  LammpsExport out;
+  out.data_file = (fs::path(directory) / "capsule.data").string();
+  out.input_file = (fs::path(directory) / "in.capsule").string();
+  out.bond_types = types.size();
+  const double travel = c.run.end_displacement * s.capsule_height + c.plates.clearance;
+  out.default_steps = std::lround(travel / c.plates.speed / c.integrator.dt);
+  write_data(s, c, out.data_file, types);
+  write_input(c, s, out.input_file, "capsule.data", r0_of_type, out.default_steps);
+  return out;
+}
+
+}  // namespace capsim

@@ -1,0 +1,30 @@
+#pragma once
+// Writes a scene as a LAMMPS data file and input script that run the same
+// physics, for cross-checking capsim against LAMMPS:
+//   shell bonds    -> bond_style harmonic (K = kb, r0 per bond type: one type per rest length)
+//   breakage       -> fix bond/break per bond type, Rmax = break_ratio x r0
+//   Eq. 12         -> pair lj/cut (a = 12, b = 6: eps_LJ = eps / 4) or mie/cut
+//                     (eps_mie = eps / C(a, b)), cut at sigma, no shift
+//   fluid          -> the SPH package (sph/rhosum + sph/taitwater), only when the
+//                     scene has fluid; needs a LAMMPS built with SPH
+//   plates         -> particle layers; the lower one held, the upper one moved by
+//                     fix move at the plate speed (displacement drive only)
+//   dt             -> the scene's fixed dt (integrator.dt)
+// Thermo prints step, time and the z force on the upper plate (N).
+#include <string>
+
+#include "config/scene_config.hpp"
+
+namespace capsim {
+
+struct LammpsExport {
+  std::string data_file;    // path written
+  std::string input_file;   // path written
+  std::size_t bond_types = 0;
+  long default_steps = 0;   // steps to reach run.end_displacement at the plate speed
+};
+
+// Throws capsim::Error for scenes LAMMPS cannot mirror (force drive, walls).
+LammpsExport export_lammps(const SceneConfig& config, const std::string& directory);
+
+}  // namespace capsim
