@@ -1,5 +1,8 @@
 find_package(GTest REQUIRED)
 file(GLOB CAPSIM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+if(NOT TARGET capsim_render)
+  list(FILTER CAPSIM_TEST_SOURCES EXCLUDE REGEX "render_[^/]*_test\\.cpp$")
+endif()
 add_executable(capsim_tests ${CAPSIM_TEST_SOURCES})
 target_link_libraries(capsim_tests PRIVATE capsim_core GTest::gtest GTest::gtest_main)
 if(TARGET capsim_render)

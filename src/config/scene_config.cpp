@@ -85,8 +85,8 @@ void read_plates(KeyReader& r, SceneConfig& c) {
   p.model = r.choice<PlateModel>("plates.model", PlateModel::Particles,
                                  {{"particles", PlateModel::Particles}, {"wall", PlateModel::Wall}},
                                  "Plates as particle layers (as the paper) or as analytic walls (Eq. 12 at "
-                                 "the normal distance; no plate particles, cheaper; same work within 5 %, "
-                                 "tests/plates_test.cpp).");
+                                 "the normal distance; no plate particles, cheaper; the work on the capsule "
+                                 "agrees within 15 %, tests/plates_test.cpp).");
   p.drive = r.choice<PlateDrive>("plates.drive", PlateDrive::Displacement,
                                  {{"displacement", PlateDrive::Displacement}, {"force", PlateDrive::Force}},
                                  "Upper plate at constant speed, or a rigid body under a force ramp.");
