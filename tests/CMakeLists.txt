@@ -20,3 +20,7 @@ if(LAMMPS_EXECUTABLE)
            COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/lammps_crosscheck.py --check
                    --capsim $<TARGET_FILE:capsim> --lmp ${LAMMPS_EXECUTABLE})
 endif()
+
+# run.xdmf against run.h5, as ParaView's reader sees them.
+add_test(NAME xdmf_consistency COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/xdmf_consistency_test.py
+                                       $<TARGET_FILE:capsim>)
