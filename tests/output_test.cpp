@@ -105,3 +105,18 @@ TEST(RunOutput, BadSceneFileExitsWithAMessageAndNoRun) {
             std::string::npos);
   EXPECT_FALSE(fs::exists(dir / "run.h5"));
 }
+
+TEST(BenchCommand, PrintsOneJsonObjectWithTheAgreedKeys) {
+  const fs::path out = fs::path(testing::TempDir()) / "bench.json";
+  const std::string cmd = std::string(CAPSIM_BINARY) + " bench " + CAPSIM_SOURCE_DIR +
+                          "/paper/scenes/validation.ini --set lattice.spacing=1.6e-6 --steps 5 --warmup 1 "
+                          "--repeats 1 --threads 1 --json > " + out.string();
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  const auto j = nlohmann::json::parse(slurp(out));
+  for (const char* key : {"particles", "steps", "ms_per_step", "particle_steps_per_second", "stage_ms_per_step",
+                          "peak_rss_bytes", "build_flags"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["steps"].get<long>(), 5);
+  EXPECT_GT(j["particles"].get<long>(), 1000);
+  EXPECT_GT(j["particle_steps_per_second"].get<double>(), 0.0);
+}
