@@ -9,7 +9,7 @@ namespace capsim::render {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kMargin = 1.06;           // empty border around the framed capsule
+constexpr double kMargin = 1.06;  // empty border around the framed capsule
 constexpr double kIsoFovY = 30 * kPi / 180;
 
 Eigen::Vector3d position(const Frame& f, std::size_t i) {
@@ -68,23 +68,56 @@ Eigen::Vector3d up_vector(View view, const Eigen::Vector3d& eye_dir) {
   return {0, 0, 1};
 }
 
-// Camera-space coordinates of the box corners relative to the target.
+// The capsule is a body of revolution about z (a sphere, then a barrel):
+// its outline from any side lies inside the vertical cylinder inscribed in
+// its bounding box, which fits tighter than the box corners do off-axis.
+std::vector<Eigen::Vector3d> cylinder_points(const Box& box) {
+  const Eigen::Vector3d c = box.center(), half = 0.5 * box.sizes();
+  std::vector<Eigen::Vector3d> p;
+  for (int k = 0; k < 64; ++k) {
+    const double a = 2 * kPi * k / 64;
+    for (double z : {box.min().z(), box.max().z()})
+      p.emplace_back(c.x() + half.x() * std::cos(a), c.y() + half.y() * std::sin(a), z);
+  }
+  return p;
+}
+
+std::vector<Eigen::Vector3d> corners(const Box& box) {
+  std::vector<Eigen::Vector3d> p;
+  for (int c = 0; c < 8; ++c) p.push_back(box.corner(Box::CornerType(c)));
+  return p;
+}
+
+// Camera-space offsets of points from the target: s across, u up, e towards the camera.
 struct Extents {
   double half_x = 0, half_y = 0;  // largest |offset| across / up the image
-  double near_z = 0, far_z = 0;   // largest offset towards / away from the camera
+  double near_z = -1e300, far_z = 1e300;
 };
 
-Extents extents(const Box& box, const Eigen::Vector3d& target, const Eigen::Vector3d& e, const Eigen::Vector3d& s,
-                const Eigen::Vector3d& u) {
-  Extents x{0, 0, -1e300, 1e300};
-  for (int c = 0; c < 8; ++c) {
-    const Eigen::Vector3d d = box.corner(Box::CornerType(c)) - target;
+Extents extents(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& target, const Eigen::Vector3d& e,
+                const Eigen::Vector3d& s, const Eigen::Vector3d& u) {
+  Extents x;
+  for (const Eigen::Vector3d& p : points) {
+    const Eigen::Vector3d d = p - target;
     x.half_x = std::max(x.half_x, std::abs(d.dot(s)));
     x.half_y = std::max(x.half_y, std::abs(d.dot(u)));
     x.near_z = std::max(x.near_z, d.dot(e));
     x.far_z = std::min(x.far_z, d.dot(e));
   }
   return x;
+}
+
+// Smallest distance from the target at which every point is inside a
+// frustum of half-angle tangents tx, ty.
+double fitting_distance(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& target,
+                        const Eigen::Vector3d& e, const Eigen::Vector3d& s, const Eigen::Vector3d& u, double tx,
+                        double ty) {
+  double dist = 0;
+  for (const Eigen::Vector3d& p : points) {
+    const Eigen::Vector3d d = p - target;
+    dist = std::max({dist, d.dot(e) + std::abs(d.dot(s)) / tx, d.dot(e) + std::abs(d.dot(u)) / ty});
+  }
+  return dist;
 }
 
 }  // namespace
@@ -116,9 +149,12 @@ Eigen::Vector3d capsule_centre(const Frame& frame) {
 
 Eigen::Vector3d eye_direction(View view, const CameraOptions& o) {
   switch (view) {
-    case View::Top: return {0, 0, 1};
-    case View::Side: return {0, -1, 0};
-    case View::Cutaway: return o.normal.normalized();
+    case View::Top:
+      return {0, 0, 1};
+    case View::Side:
+      return {0, -1, 0};
+    case View::Cutaway:
+      return o.normal.normalized();
     case View::Iso: {
       const double az = o.azimuth_deg * kPi / 180, el = o.elevation_deg * kPi / 180;
       return {std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)};
@@ -130,32 +166,39 @@ Eigen::Vector3d eye_direction(View view, const CameraOptions& o) {
 Camera frame_camera(View view, const CameraOptions& o, const Box& framed, const Box& drawn, double aspect) {
   const Eigen::Vector3d e = eye_direction(view, o);
   const Eigen::Vector3d target = o.center ? Eigen::Vector3d(*o.center / kMicrometre) : framed.center();
-  const Eigen::Vector3d s = (-e).cross(up_vector(view, e)).normalized();
+  const Eigen::Vector3d up = up_vector(view, e);
+  const Eigen::Vector3d s = (-e).cross(up).normalized();
   const Eigen::Vector3d u = s.cross(-e);
-  const Extents fit = extents(framed, target, e, s, u);
+  const std::vector<Eigen::Vector3d> outline = cylinder_points(framed);
   Box all = drawn;
   all.extend(framed);
-  const Extents depth = extents(all, target, e, s, u);
-  // Half-height of the view (um): fit both directions, or span --extent across the shorter side.
-  double half_h = std::max(fit.half_y, fit.half_x / aspect) * kMargin;
-  if (o.extent) half_h = 0.5 * (*o.extent / kMicrometre) / std::min(1.0, aspect);
-  half_h /= o.zoom;
+  const Extents depth = extents(corners(all), target, e, s, u);
 
+  const Extents fit = extents(outline, target, e, s, u);
   Camera cam;
   if (view != View::Iso) {
+    // Half-height of the view (um): fit both directions, or span --extent across the shorter side.
+    double half_h = std::max(fit.half_y, fit.half_x / aspect) * kMargin;
+    if (o.extent) half_h = 0.5 * (*o.extent / kMicrometre) / std::min(1.0, aspect);
+    half_h /= o.zoom;
     const double dist = depth.near_z + 1.0;
-    cam.orthographic = true;
-    cam.view = look_at(target + dist * e, target, up_vector(view, e));
+    cam.view = look_at(target + dist * e, target, up);
     cam.projection = orthographic(half_h * aspect, half_h, 0.5, dist - depth.far_z + 1.0);
+    cam.cue_near = float(fit.near_z - dist);
+    cam.cue_far = float(fit.far_z - dist);
     return cam;
   }
-  // Perspective: far enough that the framed box's nearest slice fits the half-height.
+  // Perspective: as close as the outline allows with a frustum widened by the margin and zoom.
   const double t = std::tan(kIsoFovY / 2);
-  const double dist = fit.near_z + half_h / t;
+  const double widen = o.zoom / kMargin;
+  double dist = fitting_distance(outline, target, e, s, u, t * aspect * widen, t * widen);
+  if (o.extent) dist = 0.5 * (*o.extent / kMicrometre) / (t * std::min(1.0, aspect) * o.zoom);
   const double near = std::max(dist - depth.near_z - 1.0, 0.05 * dist);
   cam.orthographic = false;
-  cam.view = look_at(target + dist * e, target, up_vector(view, e));
+  cam.view = look_at(target + dist * e, target, up);
   cam.projection = perspective(t, aspect, near, dist - depth.far_z + 1.0);
+  cam.cue_near = float(fit.near_z - dist);
+  cam.cue_far = float(fit.far_z - dist);
   return cam;
 }
 

@@ -17,6 +17,9 @@ struct Camera {
   Eigen::Matrix4f view = Eigen::Matrix4f::Identity();
   Eigen::Matrix4f projection = Eigen::Matrix4f::Identity();
   bool orthographic = true;
+  // View-space depth span of the framed capsule: the shader darkens what lies
+  // deeper, so that the curved shell still reads as curved in a view along a lattice axis.
+  float cue_near = 0, cue_far = -1;
 };
 
 using Box = Eigen::AlignedBox3d;

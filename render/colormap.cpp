@@ -7,18 +7,21 @@ namespace capsim::render {
 namespace {
 
 // Nine evenly spaced stops; linear interpolation between them.
-constexpr Rgb8 kViridis[9] = {{68, 1, 84},    {71, 45, 123},  {59, 82, 139},   {44, 114, 142}, {33, 145, 140},
-                              {40, 174, 128}, {94, 201, 98},  {173, 220, 48}, {253, 231, 37}};
+constexpr Rgb8 kViridis[9] = {{68, 1, 84},    {71, 45, 123}, {59, 82, 139},  {44, 114, 142}, {33, 145, 140},
+                              {40, 174, 128}, {94, 201, 98}, {173, 220, 48}, {253, 231, 37}};
 constexpr Rgb8 kPlasma[9] = {{13, 8, 135},   {76, 2, 161},   {126, 3, 168},  {169, 35, 149}, {204, 71, 120},
                              {229, 107, 93}, {248, 148, 65}, {253, 195, 40}, {240, 249, 33}};
-constexpr Rgb8 kDamage[9] = {{200, 200, 200}, {232, 212, 140}, {250, 200, 70},  {250, 160, 40}, {240, 110, 30},
-                             {220, 60, 30},   {190, 25, 30},   {150, 10, 25},   {100, 0, 20}};
+constexpr Rgb8 kDamage[9] = {{200, 200, 200}, {232, 212, 140}, {250, 200, 70}, {250, 160, 40}, {240, 110, 30},
+                             {220, 60, 30},   {190, 25, 30},   {150, 10, 25},  {100, 0, 20}};
 
 const Rgb8* stops(Colormap map) {
   switch (map) {
-    case Colormap::Viridis: return kViridis;
-    case Colormap::Plasma: return kPlasma;
-    case Colormap::Damage: return kDamage;
+    case Colormap::Viridis:
+      return kViridis;
+    case Colormap::Plasma:
+      return kPlasma;
+    case Colormap::Damage:
+      return kDamage;
   }
   return kViridis;
 }

@@ -18,7 +18,7 @@ namespace palette {
 inline constexpr Rgb8 kBackground{255, 255, 255};
 inline constexpr Rgb8 kText{20, 20, 20};
 inline constexpr Rgb8 kFluid{70, 130, 215};
-inline constexpr Rgb8 kShell{235, 150, 60};      // `type` view
+inline constexpr Rgb8 kShell{235, 150, 60};          // `type` view
 inline constexpr Rgb8 kShellNeutral{185, 185, 185};  // other fields
 inline constexpr Rgb8 kLowerPlate{125, 125, 135};
 inline constexpr Rgb8 kUpperPlate{105, 105, 118};

@@ -14,8 +14,9 @@ struct FieldScale {
   Field field = Field::Type;
   ValueRange range;
   Colormap map = Colormap::Viridis;
-  std::string title;  // colour-bar heading, e.g. "pressure (Pa)"
-  bool has_bar() const { return field != Field::Type; }
+  std::string title;       // colour-bar heading, e.g. "pressure (Pa)"
+  bool has_values = true;  // false when no particle drawn carries the field (e.g. pressure, no fluid)
+  bool has_bar() const { return field != Field::Type && has_values; }
 };
 
 FrameNeeds needs_for(Field f);

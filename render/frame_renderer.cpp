@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "colormap.hpp"
+#include "hidden_columns.hpp"
 #include "overlay.hpp"
 #include "sphere_list.hpp"
 
@@ -33,6 +34,7 @@ Image FrameRenderer::render(const Frame& frame, const FrameRequest& r) {
   const double aspect = double(layout.scene.w) / layout.scene.h;
   const Camera camera = frame_camera(r.view, r.camera, r.framed, sphere_box(spheres), aspect);
   sort_front_to_back(spheres, camera);
+  drop_hidden_columns(spheres, eye_direction(r.view, r.camera), camera.orthographic);
   const int s = r.supersample;
   const Rect viewport{layout.scene.x * s, layout.scene.y * s, layout.scene.w * s, layout.scene.h * s};
   const auto& pixels =

@@ -16,8 +16,8 @@ std::string out_of_range(const std::string& flag, const std::string& text, std::
 }
 
 // One frame number of a spec; `fallback` when empty.
-std::size_t index_in(const std::string& flag, const std::string& whole, const std::string& part,
-                     std::size_t count, std::size_t fallback) {
+std::size_t index_in(const std::string& flag, const std::string& whole, const std::string& part, std::size_t count,
+                     std::size_t fallback) {
   if (part.empty()) return fallback;
   if (part == "last") return count - 1;
   if (part.find_first_not_of("0123456789") != std::string::npos || part.size() > 9)
@@ -46,7 +46,8 @@ std::vector<std::size_t> parse_frame_list(const std::string& text, std::size_t f
   const std::size_t b = index_in("--frames", text, parts[1], frame_count, frame_count - 1);
   std::size_t step = 1;
   if (parts.size() == 3 && !parts[2].empty()) {
-    if (parts[2].find_first_not_of("0123456789") != std::string::npos || parts[2].size() > 9 || std::stoul(parts[2]) == 0)
+    if (parts[2].find_first_not_of("0123456789") != std::string::npos || parts[2].size() > 9 ||
+        std::stoul(parts[2]) == 0)
       throw Error("--frames " + text + ": the step must be a whole number >= 1");
     step = std::stoul(parts[2]);
   }

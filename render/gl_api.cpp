@@ -12,8 +12,8 @@ CAPSIM_GL_FUNCTIONS(CAPSIM_GL_DEFINE)
 #undef CAPSIM_GL_DEFINE
 
 void load_gl_api(ProcLoader loader) {
-#define CAPSIM_GL_LOAD(type, name)                                                      \
-  name = reinterpret_cast<type>(loader("gl" #name));                                    \
+#define CAPSIM_GL_LOAD(type, name)                   \
+  name = reinterpret_cast<type>(loader("gl" #name)); \
   if (!name) throw Error("OpenGL driver lacks gl" #name " (need OpenGL 4.5 core, OSMesa)");
   CAPSIM_GL_FUNCTIONS(CAPSIM_GL_LOAD)
 #undef CAPSIM_GL_LOAD

@@ -26,10 +26,21 @@ gl::ProcLoader osmesa_loader() {
 
 GlContext::GlContext() : buffer_(4 * 4 * 4) {
   configure_mesa();
-  const int attribs[] = {OSMESA_FORMAT,       OSMESA_RGBA, OSMESA_DEPTH_BITS,          0,
-                         OSMESA_STENCIL_BITS, 0,           OSMESA_ACCUM_BITS,          0,
-                         OSMESA_PROFILE,      OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 4,
-                         OSMESA_CONTEXT_MINOR_VERSION, 5,  0};
+  const int attribs[] = {OSMESA_FORMAT,
+                         OSMESA_RGBA,
+                         OSMESA_DEPTH_BITS,
+                         0,
+                         OSMESA_STENCIL_BITS,
+                         0,
+                         OSMESA_ACCUM_BITS,
+                         0,
+                         OSMESA_PROFILE,
+                         OSMESA_CORE_PROFILE,
+                         OSMESA_CONTEXT_MAJOR_VERSION,
+                         4,
+                         OSMESA_CONTEXT_MINOR_VERSION,
+                         5,
+                         0};
   context_ = OSMesaCreateContextAttribs(attribs, nullptr);
   if (!context_) throw Error("cannot create an OpenGL 4.5 core context with OSMesa (is libosmesa6 installed?)");
   if (!OSMesaMakeCurrent(static_cast<OSMesaContext>(context_), buffer_.data(), GL_UNSIGNED_BYTE, 4, 4)) {

@@ -47,7 +47,8 @@ void check_output_path(const std::string& path) {
   fs::path dir = fs::path(path).parent_path();
   if (dir.empty()) dir = ".";
   if (!fs::is_directory(dir, ec)) throw Error("-o " + path + ": directory " + dir.string() + " does not exist");
-  if (access(dir.c_str(), W_OK | X_OK) != 0) throw Error("-o " + path + ": directory " + dir.string() + " is not writable");
+  if (access(dir.c_str(), W_OK | X_OK) != 0)
+    throw Error("-o " + path + ": directory " + dir.string() + " is not writable");
 }
 
 }  // namespace capsim::render

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "colormap.hpp"
+#include "sphere_list.hpp"
 #include "ticks.hpp"
 
 namespace capsim::render {
@@ -16,11 +17,11 @@ struct LegendEntry {
   Rgb8 colour;
 };
 
-std::vector<LegendEntry> legend(const Visibility& show) {
+std::vector<LegendEntry> legend(const Visibility& show, Field field) {
   std::vector<LegendEntry> e;
-  if (show.fluid) e.push_back({"fluid", palette::kFluid});
-  if (show.shell) e.push_back({"shell", palette::kShell});
-  if (show.plates) e.push_back({"plates", palette::kLowerPlate});
+  if (show.fluid) e.push_back({"fluid", species_colour(Species::Fluid, field)});
+  if (show.shell) e.push_back({"shell", species_colour(Species::Shell, field)});
+  if (show.plates) e.push_back({"plates", species_colour(Species::LowerPlate, field)});
   return e;
 }
 
@@ -43,7 +44,8 @@ int panel_width(Font& font, const FieldScale& scale, const Visibility& show) {
     for (const auto& [v, label] : tick_labels(scale))
       inner = std::max(inner, bar_width(font.pixel_size()) + m + font.width(label));
   } else {
-    for (const LegendEntry& e : legend(show)) inner = std::max(inner, font.pixel_size() + m / 2 + font.width(e.label));
+    for (const LegendEntry& e : legend(show, scale.field))
+      inner = std::max(inner, font.pixel_size() + m / 2 + font.width(e.label));
   }
   return inner ? inner + 2 * m : 0;
 }
@@ -82,13 +84,14 @@ void draw_colour_bar(Image& img, Font& font, const Layout& l, const FieldScale& 
   }
 }
 
-void draw_legend(Image& img, Font& font, const Layout& l, const Visibility& show) {
+void draw_legend(Image& img, Font& font, const Layout& l, const Visibility& show, Field field) {
   const int m = margin(l.font_px), box = l.font_px;
   int y = l.panel.y + m;
-  for (const LegendEntry& e : legend(show)) {
+  for (const LegendEntry& e : legend(show, field)) {
     fill_rect(img, {l.panel.x + m, y, box, box}, e.colour);
     stroke_rect(img, {l.panel.x + m, y, box, box}, palette::kText);
-    font.draw(img, l.panel.x + m + box + m / 2, y + (box + font.ascent() - font.descent()) / 2, e.label, palette::kText);
+    font.draw(img, l.panel.x + m + box + m / 2, y + (box + font.ascent() - font.descent()) / 2, e.label,
+              palette::kText);
     y += box + m;
   }
 }
@@ -113,8 +116,10 @@ void draw_overlay(Image& img, Font& font, const Layout& l, const std::string& ti
   font.set_pixel_size(l.font_px);
   if (!title.empty()) draw_title(img, font, l, title);
   if (l.panel.w == 0) return;
-  if (scale.has_bar()) draw_colour_bar(img, font, l, scale);
-  else draw_legend(img, font, l, show);
+  if (scale.has_bar())
+    draw_colour_bar(img, font, l, scale);
+  else
+    draw_legend(img, font, l, show, scale.field);
 }
 
 }  // namespace capsim::render

@@ -9,6 +9,6 @@
 namespace capsim::render {
 
 void write_png(const std::string& path, const Image& img);  // throws capsim::Error
-Image read_png(const std::string& path);                      // any PNG, as 8-bit RGB; throws capsim::Error
+Image read_png(const std::string& path);                    // any PNG, as 8-bit RGB; throws capsim::Error
 
 }  // namespace capsim::render

@@ -1,5 +1,6 @@
 #include "render_command.hpp"
 
+#include <algorithm>
 #include <boost/program_options.hpp>
 #include <cstdio>
 #include <iostream>
@@ -26,6 +27,7 @@ struct RawOptions {
 
 po::options_description describe(render::RenderOptions& o, RawOptions& raw) {
   po::options_description d("render options");
+  // clang-format off
   d.add_options()
       ("help,h", "print this help")
       ("run", po::value(&o.run_path)->required(), "run file (OUTDIR/run.h5, or OUTDIR)")
@@ -43,13 +45,14 @@ po::options_description describe(render::RenderOptions& o, RawOptions& raw) {
       ("extent", po::value<double>(), "width in m shown across the shorter side (default: fit the capsule)")
       ("zoom", po::value(&o.camera.zoom), "magnify the automatic framing (default 1)")
       ("azimuth", po::value(&o.camera.azimuth_deg), "iso camera azimuth in degrees from +x (default -60)")
-      ("elevation", po::value(&o.camera.elevation_deg), "iso camera elevation in degrees (default 20)")
+      ("elevation", po::value(&o.camera.elevation_deg), "iso camera elevation in degrees (default 15)")
       ("supersample", po::value(&o.supersample), "anti-aliasing factor 1-4 (default 2)")
       ("radius-scale", po::value(&o.radius_scale), "sphere radius in half lattice spacings (default 1)")
       ("title", po::value<std::string>(), "title line (default: run, frame, time, displacement; '' for none)")
       ("font", po::value(&o.font)->default_value(CAPSIM_RENDER_FONT), "TrueType font for the text")
       ("quiet,q", po::bool_switch(&o.quiet), "do not list the images written")
       ("verbose,v", po::bool_switch(&o.verbose), "print the GL renderer and the time of each stage");
+  // clang-format on
   return d;
 }
 
@@ -59,6 +62,8 @@ void check_numbers(const render::RenderOptions& o) {
   if (!(o.radius_scale > 0)) throw Error("--radius-scale: expected a number > 0");
   if (o.camera.extent && !(*o.camera.extent > 0)) throw Error("--extent: expected a length > 0 in m");
   if (o.camera.normal.norm() < 1e-12) throw Error("--normal: expected a non-zero vector");
+  if (std::max(o.size.width, o.size.height) * o.supersample > 16384)  // llvmpipe's largest framebuffer
+    throw Error("--size x --supersample: at most 16384 pixels per side; lower one of them");
 }
 
 render::RenderOptions resolve(const po::variables_map& vm, render::RenderOptions o, const RawOptions& raw) {

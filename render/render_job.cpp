@@ -56,6 +56,18 @@ double seconds_since(std::chrono::steady_clock::time_point& t) {
   return s;
 }
 
+FrameRequest base_request(const RenderOptions& o, const RunInfo& info) {
+  FrameRequest req;
+  req.view = o.view;
+  req.camera = o.camera;
+  req.show = o.show;
+  req.scale.field = o.field;
+  req.size = o.size;
+  req.supersample = o.supersample;
+  req.radius = 0.5 * info.lattice_spacing * o.radius_scale;
+  return req;
+}
+
 }  // namespace
 
 void run_render_job(const RenderOptions& o) {
@@ -64,16 +76,9 @@ void run_render_job(const RenderOptions& o) {
   const OutputPattern output(o.output);
   if (frames.size() > 1 && !output.numbered())
     throw Error("-o " + o.output + ": several frames need a numbered pattern such as 'dir/frame_%04d.png'");
-  for (std::size_t f : frames) check_output_path(output.path_for(f));
+  for (std::size_t f : frames) check_output_path(output.path_for(f));  // before any work
 
-  FrameRequest req;
-  req.view = o.view;
-  req.camera = o.camera;
-  req.show = o.show;
-  req.scale.field = o.field;
-  req.size = o.size;
-  req.supersample = o.supersample;
-  req.radius = 0.5 * run.info().lattice_spacing * o.radius_scale;
+  FrameRequest req = base_request(o, run.info());
   auto clock = std::chrono::steady_clock::now();
   fit_sequence(o, run, frames, req);
   const double fit_s = seconds_since(clock);

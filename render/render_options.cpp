@@ -48,20 +48,28 @@ Field parse_field(const std::string& text) {
 
 const char* view_name(View v) {
   switch (v) {
-    case View::Cutaway: return "cutaway";
-    case View::Top: return "top";
-    case View::Side: return "side";
-    case View::Iso: return "iso";
+    case View::Cutaway:
+      return "cutaway";
+    case View::Top:
+      return "top";
+    case View::Side:
+      return "side";
+    case View::Iso:
+      return "iso";
   }
   return "?";
 }
 
 const char* field_name(Field f) {
   switch (f) {
-    case Field::Pressure: return "pressure";
-    case Field::Type: return "type";
-    case Field::Bonds: return "bonds";
-    case Field::Speed: return "speed";
+    case Field::Pressure:
+      return "pressure";
+    case Field::Type:
+      return "type";
+    case Field::Bonds:
+      return "bonds";
+    case Field::Speed:
+      return "speed";
   }
   return "?";
 }
@@ -81,10 +89,14 @@ Visibility parse_show(const std::string& text) {
   if (text == "all") return {};
   Visibility v{false, false, false};
   for (const std::string& part : split(text, ',')) {
-    if (part == "fluid") v.fluid = true;
-    else if (part == "shell") v.shell = true;
-    else if (part == "plates") v.plates = true;
-    else throw Error("--show " + text + ": expected 'all' or a comma list of fluid, shell, plates");
+    if (part == "fluid")
+      v.fluid = true;
+    else if (part == "shell")
+      v.shell = true;
+    else if (part == "plates")
+      v.plates = true;
+    else
+      throw Error("--show " + text + ": expected 'all' or a comma list of fluid, shell, plates");
   }
   return v;
 }

@@ -14,11 +14,11 @@ enum class Species : std::int8_t { Fluid = 0, Shell = 1, LowerPlate = 2, UpperPl
 
 struct RunInfo {
   std::string path;
-  std::string name;             // the scene file's stem, else the run directory's name
+  std::string name;  // the scene file's stem, else the run directory's name
   std::size_t particles = 0;
   std::size_t frames = 0;
-  double lattice_spacing = 0;   // m
-  double capsule_height = 0;    // m (H0), 0 if the file does not say
+  double lattice_spacing = 0;  // m
+  double capsule_height = 0;   // m (H0), 0 if the file does not say
 };
 
 // Which optional per-particle datasets a frame needs.
@@ -29,9 +29,9 @@ struct FrameNeeds {
 struct Frame {
   std::size_t index = 0;
   std::int64_t step = 0;
-  double time = 0;                      // s
-  double displacement = std::nan("");   // fraction of H0, NaN if the run has no such observable
-  std::vector<double> position;         // 3 per particle, m
+  double time = 0;                     // s
+  double displacement = std::nan("");  // fraction of H0, NaN if the run has no such observable
+  std::vector<double> position;        // 3 per particle, m
   std::vector<std::int8_t> species;
   std::vector<std::uint8_t> active;
   std::vector<double> pressure;         // Pa (if needed)

@@ -51,7 +51,11 @@ h5::Handle open_required(hid_t file, const std::string& run, const std::string& 
 RunReader::RunReader(const std::string& path, FrameNeeds needs) : path_(resolve_run_path(path)), needs_(needs) {
   if (H5Fis_hdf5(path_.c_str()) <= 0)
     throw Error(path_ + ": not a readable HDF5 file (truncated or not a capsim run file?)");
-  file_ = h5::open_file_readonly(path_);
+  try {
+    file_ = h5::open_file_readonly(path_);
+  } catch (const Error&) {
+    throw Error(path_ + ": HDF5 cannot open it (truncated or corrupt, or still open in a running capsim?)");
+  }
   info_.path = path_;
   info_.frames = std::numeric_limits<std::size_t>::max();
   position_ = open_series(layout::kPosition, 3);
@@ -112,8 +116,10 @@ void RunReader::read_metadata() {
   std::string scene_file;
   if (h5::exists(file_.id(), layout::kParameters)) {
     h5::Handle p = h5::open_group(file_.id(), layout::kParameters);
-    if (h5::has_attribute(p.id(), "lattice_spacing_m")) info_.lattice_spacing = h5::read_double_attribute(p.id(), "lattice_spacing_m");
-    if (h5::has_attribute(p.id(), "capsule_height_m")) info_.capsule_height = h5::read_double_attribute(p.id(), "capsule_height_m");
+    if (h5::has_attribute(p.id(), "lattice_spacing_m"))
+      info_.lattice_spacing = h5::read_double_attribute(p.id(), "lattice_spacing_m");
+    if (h5::has_attribute(p.id(), "capsule_height_m"))
+      info_.capsule_height = h5::read_double_attribute(p.id(), "capsule_height_m");
     if (h5::has_attribute(p.id(), "scene_file")) scene_file = h5::read_string_attribute(p.id(), "scene_file");
   }
   if (!(info_.lattice_spacing > 0))
@@ -169,7 +175,8 @@ Frame RunReader::read(std::size_t frame) const {
     std::vector<double> v(3 * n);
     read_series(velocity_, H5T_NATIVE_DOUBLE, frame, v.data());
     f.speed.resize(n);
-    for (std::size_t i = 0; i < n; ++i) f.speed[i] = std::sqrt(v[3 * i] * v[3 * i] + v[3 * i + 1] * v[3 * i + 1] + v[3 * i + 2] * v[3 * i + 2]);
+    for (std::size_t i = 0; i < n; ++i)
+      f.speed[i] = std::sqrt(v[3 * i] * v[3 * i] + v[3 * i + 1] * v[3 * i + 1] + v[3 * i + 2] * v[3 * i + 2]);
   }
   if (needs_.intact_bonds) {
     std::vector<std::int32_t> intact(n);

@@ -1,26 +1,33 @@
 #include "sphere_list.hpp"
 
 namespace capsim::render {
+Rgb8 species_colour(Species s, Field field) {
+  switch (s) {
+    case Species::Fluid:
+      return palette::kFluid;
+    case Species::Shell:
+      return field == Field::Type ? palette::kShell : palette::kShellNeutral;
+    case Species::LowerPlate:
+      return palette::kLowerPlate;
+    case Species::UpperPlate:
+      return palette::kUpperPlate;
+  }
+  return palette::kText;
+}
+
 namespace {
 
 bool shown(Species s, const Visibility& v) {
   switch (s) {
-    case Species::Fluid: return v.fluid;
-    case Species::Shell: return v.shell;
+    case Species::Fluid:
+      return v.fluid;
+    case Species::Shell:
+      return v.shell;
     case Species::LowerPlate:
-    case Species::UpperPlate: return v.plates;
+    case Species::UpperPlate:
+      return v.plates;
   }
   return false;  // an unknown species code
-}
-
-Rgb8 species_colour(Species s, Field field) {
-  switch (s) {
-    case Species::Fluid: return palette::kFluid;
-    case Species::Shell: return field == Field::Type ? palette::kShell : palette::kShellNeutral;
-    case Species::LowerPlate: return palette::kLowerPlate;
-    case Species::UpperPlate: return palette::kUpperPlate;
-  }
-  return palette::kText;
 }
 
 }  // namespace

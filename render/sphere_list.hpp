@@ -35,6 +35,8 @@ struct SphereStyle {
 };
 
 std::vector<Sphere> build_spheres(const Frame& frame, const SphereStyle& style);
+// The colour of a particle the field does not colour.
+Rgb8 species_colour(Species s, Field field);
 Rgb8 particle_colour(const Frame& frame, std::size_t i, const FieldScale& scale);
 
 }  // namespace capsim::render

@@ -51,6 +51,7 @@ SpherePipeline::SpherePipeline() {
   loc_projection_ = gl::GetUniformLocation(program_, "u_projection");
   loc_orthographic_ = gl::GetUniformLocation(program_, "u_orthographic");
   loc_light_ = gl::GetUniformLocation(program_, "u_light");
+  loc_cue_ = gl::GetUniformLocation(program_, "u_cue");
   gl::CreateBuffers(1, &vbo_);
   gl::CreateVertexArrays(1, &vao_);
   // One binding, advanced once per instance: vec4 sphere + normalised RGBA8 colour.
@@ -113,6 +114,7 @@ const std::vector<std::uint8_t>& SpherePipeline::draw(const std::vector<Sphere>&
   gl::ProgramUniformMatrix4fv(program_, loc_projection_, 1, GL_FALSE, camera.projection.data());
   gl::ProgramUniform1i(program_, loc_orthographic_, camera.orthographic ? 1 : 0);
   gl::ProgramUniform3f(program_, loc_light_, -0.36f, 0.56f, 0.75f);  // upper left, in front (unit length)
+  gl::ProgramUniform2f(program_, loc_cue_, camera.cue_near, camera.cue_far);
   if (!spheres.empty()) {
     gl::NamedBufferData(vbo_, GLsizeiptr(spheres.size() * sizeof(Sphere)), spheres.data(), GL_STREAM_DRAW);
     gl::BindVertexArray(vao_);

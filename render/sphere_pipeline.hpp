@@ -21,8 +21,8 @@ class SpherePipeline {
   // Clears a width x height target to `background`, draws the spheres into
   // `viewport` (top-left origin, pixels) and returns the pixels as
   // glReadPixels gives them: RGBA, bottom row first.
-  const std::vector<std::uint8_t>& draw(const std::vector<Sphere>& spheres, const Camera& camera, int width,
-                                        int height, Rect viewport, Rgb8 background);
+  const std::vector<std::uint8_t>& draw(const std::vector<Sphere>& spheres, const Camera& camera, int width, int height,
+                                        Rect viewport, Rgb8 background);
 
  private:
   void resize(int width, int height);
@@ -31,7 +31,7 @@ class SpherePipeline {
   unsigned program_ = 0, vao_ = 0, vbo_ = 0;
   unsigned fbo_ = 0, colour_rb_ = 0, depth_rb_ = 0;
   int width_ = 0, height_ = 0;
-  int loc_view_ = -1, loc_projection_ = -1, loc_orthographic_ = -1, loc_light_ = -1;
+  int loc_view_ = -1, loc_projection_ = -1, loc_orthographic_ = -1, loc_light_ = -1, loc_cue_ = -1;
   std::vector<std::uint8_t> pixels_;
 };
 

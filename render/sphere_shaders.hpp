@@ -50,6 +50,7 @@ flat in vec3 v_colour;
 uniform mat4 u_projection;
 uniform int u_orthographic;
 uniform vec3 u_light;                   // view space, unit
+uniform vec2 u_cue;                     // view z of the capsule's nearest and farthest points
 out vec4 o_colour;
 
 void main() {
@@ -73,7 +74,8 @@ void main() {
   float diffuse = max(dot(n, u_light), 0.0);
   float s = max(dot(n, normalize(u_light - ray)), 0.0);
   s *= s; s *= s; s *= s; s *= s; s *= s;  // s^32: a narrow highlight without pow()
-  o_colour = vec4(v_colour * (0.32 + 0.68 * diffuse) + vec3(0.22 * s), 1.0);
+  float deep = clamp((u_cue.x - hit.z) / (u_cue.x - u_cue.y), 0.0, 1.0);
+  o_colour = vec4(v_colour * (0.32 + 0.68 * diffuse) * (1.0 - 0.3 * deep) + vec3(0.22 * s), 1.0);
   // Window depth from the projection's z and w rows (w = 1 or -z).
   float clip_z = u_projection[2][2] * hit.z + u_projection[3][2];
   float clip_w = u_orthographic != 0 ? 1.0 : -hit.z;

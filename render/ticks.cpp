@@ -12,10 +12,13 @@ Ticks nice_ticks(double lo, double hi, int target) {
   if (!(span > 0) || target < 1) return t;
   const double raw = span / target;
   const double mag = std::pow(10.0, std::floor(std::log10(raw)));
-  const double f = raw / mag;
-  t.step = (f < 1.5 ? 1 : f < 3.5 ? 2 : f < 7.5 ? 5 : 10) * mag;
+  for (double f : {1.0, 2.0, 5.0, 10.0}) {  // the finest step giving at most `target` intervals
+    t.step = f * mag;
+    if (span / t.step <= target + 1e-9) break;
+  }
   const double first = std::ceil(lo / t.step - 1e-9) * t.step;
-  for (double v = first; v <= hi + 1e-9 * t.step; v += t.step) t.values.push_back(std::abs(v) < 1e-12 * t.step ? 0.0 : v);
+  for (double v = first; v <= hi + 1e-9 * t.step; v += t.step)
+    t.values.push_back(std::abs(v) < 1e-12 * t.step ? 0.0 : v);
   return t;
 }
 

@@ -77,9 +77,7 @@ class RenderInput : public ::testing::Test {
 };
 fs::path RenderInput::dir_;
 
-TEST_F(RenderInput, MissingRunFile) {
-  expect_rejected({(dir_ / "nope.h5").string(), "-o", out_png()}, "no such file");
-}
+TEST_F(RenderInput, MissingRunFile) { expect_rejected({(dir_ / "nope.h5").string(), "-o", out_png()}, "no such file"); }
 
 TEST_F(RenderInput, TruncatedRunFile) {
   const fs::path cut = out_dir_ / "cut.h5";

@@ -4,7 +4,7 @@
 //   a pixel differs when any channel differs by more than kChannelTolerance;
 //   a snapshot fails when more than kMaxDifferingFraction of its pixels differ.
 // A failure writes NAME.actual.png and NAME.diff.png (differing pixels red)
-// into render_snapshot_failures/ in the working directory.
+// into tests/snapshot_failures/ of the source tree (ignored by git).
 // Re-bless after an intended change: scripts/bless-goldens [BUILD_DIR]
 // (runs these tests with CAPSIM_BLESS_GOLDENS=1, which overwrites the goldens).
 #if __has_include("render_command.hpp")
@@ -28,7 +28,7 @@ using capsim::render::Image;
 
 namespace {
 
-constexpr int kChannelTolerance = 24;            // of 255
+constexpr int kChannelTolerance = 24;           // of 255
 constexpr double kMaxDifferingFraction = 0.01;  // 1 % of the pixels
 
 const fs::path kGoldenDir = fs::path(CAPSIM_SOURCE_DIR) / "tests" / "golden";
@@ -120,7 +120,7 @@ class RenderSnapshot : public ::testing::Test {
     const Comparison c = compare(actual, capsim::render::read_png(golden_path.string()));
     std::printf("%s: %.4f %% of pixels differ, PSNR %.1f dB\n", name.c_str(), 100 * c.differing_fraction, c.psnr_db);
     if (c.differing_fraction <= kMaxDifferingFraction) return;
-    const fs::path failures = fs::absolute("render_snapshot_failures");
+    const fs::path failures = fs::path(CAPSIM_SOURCE_DIR) / "tests" / "snapshot_failures";
     fs::create_directories(failures);
     fs::copy_file(actual_path, failures / (name + ".actual.png"), fs::copy_options::overwrite_existing);
     if (c.diff.width) capsim::render::write_png((failures / (name + ".diff.png")).string(), c.diff);
@@ -134,7 +134,9 @@ class RenderSnapshot : public ::testing::Test {
 };
 fs::path RenderSnapshot::dir_;
 
-TEST_F(RenderSnapshot, CutawayPressure) { snapshot("cutaway_pressure", {"--view", "cutaway", "--color", "pressure", "--frame", "3"}); }
+TEST_F(RenderSnapshot, CutawayPressure) {
+  snapshot("cutaway_pressure", {"--view", "cutaway", "--color", "pressure", "--frame", "3"});
+}
 TEST_F(RenderSnapshot, CutawayDiagonalType) {
   snapshot("cutaway_diagonal_type", {"--view", "cutaway", "--color", "type", "--normal", "1,-1,0", "--frame", "last"});
 }
