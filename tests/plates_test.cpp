@@ -109,3 +109,26 @@ TEST(PlateModels, ParticlePlatesAndAnalyticWallsGiveTheSameCurve) {
   for (std::size_t k = 0; k < sp.size(); ++k) worst = std::max(worst, std::abs(sp[k] - sw[k]));
   EXPECT_LT(worst, 0.30 * peak) << "peak " << peak << " N";
 }
+
+TEST(Settling, GravityActsAndThePlateWaitsUntilTheStageEnds) {
+  // A strong gravity (1e6 m/s^2) so that 5 us of settling moves the fluid visibly.
+  Simulation sim(test::config_with(test::coarse({"settle.gravity=1e6", "settle.duration=5e-6", "plates.speed=1"})));
+  const ParticleSystem& p = sim.particles();
+  auto fluid_z = [&] {
+    double z = 0;
+    for (auto i = p.fluid.begin; i < p.fluid.end; ++i) z += p.position[i].z();
+    return z / double(p.fluid.size());
+  };
+  const double z_plate = sim.upper_plate().z(), z0 = fluid_z();
+  while (true) {
+    sim.step();
+    if (sim.time() > 5e-6) break;  // this step crossed the end of the stage
+    ASSERT_EQ(sim.upper_plate().z(), z_plate);
+    ASSERT_EQ(sim.displacement(), 0.0);
+  }
+  // Free fall would move it 0.5 g t^2 = 12.5 um; the shell holds it back, but it must sink.
+  EXPECT_LT(fluid_z(), z0 - 0.05e-6);
+  for (int k = 0; k < 100; ++k) sim.step();
+  EXPECT_LT(sim.upper_plate().z(), z_plate);
+  EXPECT_NEAR(sim.upper_plate().velocity(), -1.0, 1e-12);
+}
