@@ -24,3 +24,7 @@ endif()
 # run.xdmf against run.h5, as ParaView's reader sees them.
 add_test(NAME xdmf_consistency COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/xdmf_consistency_test.py
                                        $<TARGET_FILE:capsim>)
+
+# The paper stage end to end at the reduced resolution (all figures, tables, report).
+add_test(NAME paper_quick COMMAND make -C ${PROJECT_SOURCE_DIR}/paper QUICK=1 CAPSIM=$<TARGET_FILE:capsim> -j2 all)
+set_tests_properties(paper_quick PROPERTIES TIMEOUT 1500)

@@ -1,0 +1,158 @@
+# Paper stage of capsim: the runs, figures, tables and report that reproduce
+# Ruiz-Riancho et al., Processes 2021, 9, 354.  See ARTIFACT.md.
+#
+#   make -C paper [-j2]                    everything at the paper's resolution
+#   make -C paper QUICK=1 -j2 all          reduced resolution (CI, first look)
+#   make -C paper fig4                     one figure (runs only what it needs)
+#   make -C paper runs                     the eleven simulations only
+#   make -C paper claim-C4                 one claim of the report (its runs only)
+#   make -C paper CAPSIM=/abs/path/capsim  another binary (render needs one
+#                                          with the `render` subcommand)
+#
+# Runs depend on their scene file and on a stamp holding the run options and
+# `capsim --version`, plus with RERUN_ON_BINARY=1 the binary's sha256: they
+# re-run when one of these changes. RERUN_ON_BINARY defaults to 1 for QUICK
+# (CI must test the binary it is given) and 0 at full resolution (a rebuild
+# that does not bump the version keeps the 11 long runs; `make clean-runs`
+# or `touch scenes/X.ini` forces them).
+
+CAPSIM  ?= ../build/capsim
+PYTHON  ?= /usr/bin/python3
+THREADS ?= 1
+QUICK   ?=
+
+override CAPSIM := $(abspath $(CAPSIM))
+
+ifeq ($(QUICK),1)
+  RERUN_ON_BINARY ?= 1
+  MODE    := quick
+  RUNDIR  := runs-quick
+  FIGDIR  := figures-quick
+  REPORT  := REPORT-quick
+  RES_SET := --set lattice.spacing=1.6e-6
+else
+  RERUN_ON_BINARY ?= 0
+  MODE    := full
+  RUNDIR  := runs
+  FIGDIR  := figures
+  REPORT  := REPORT
+  RES_SET :=
+endif
+
+# Frames every 1e-5 s = 1 um of plate travel (3.2 % of H0) at 0.1 m/s: enough
+# frames to pick the stages of figs. 5 and 6 (DEVIATIONS.md D14). Output only.
+RUN_SETS := $(RES_SET) --set output.frame_interval=1e-5
+
+REF     := ../reference_data
+SCRIPTS := scripts
+COMMON  := $(SCRIPTS)/capsim_runs.py
+REFDATA := $(REF)/paper_values.tsv
+
+GRID := $(foreach kb,1.56 4.67 14,$(foreach r,1.03 1.2 1.27,grid-kb$(kb)-rmax$(r)))
+RUNS := validation empty-shell $(GRID)
+summ  = $(foreach r,$(1),$(RUNDIR)/$(r)/summary.json)
+ALLSUMM := $(call summ,$(RUNS))
+
+PY := $(PYTHON) -B
+ARGS = --runs $(RUNDIR) --mode $(MODE) --ref $(REF)
+
+FIGS   := fig3 fig4 fig5 fig6 fig7 fig8
+TABLES := table1 table2
+
+.PHONY: all runs $(FIGS) $(TABLES) claims report clean clean-runs help check-capsim
+.DELETE_ON_ERROR:
+
+all: $(FIGS) $(TABLES) report
+
+help:
+	@sed -n '1,/^$$/p' Makefile
+
+runs: $(ALLSUMM)
+
+# ---------------------------------------------------------------- runs
+check-capsim:
+	@test -x "$(CAPSIM)" || { echo "error: capsim binary '$(CAPSIM)' not found or not executable; build it (scripts/build) or pass CAPSIM=/path/to/capsim" >&2; exit 1; }
+
+# Rewritten only when its content changes, so runs are redone only then.
+$(RUNDIR)/.run-options: check-capsim FORCE
+	@mkdir -p $(RUNDIR)
+	@printf '%s\n' "binary: $$($(CAPSIM) --version)" "options: $(RUN_SETS)" \
+	  $(if $(filter 1,$(RERUN_ON_BINARY)),"sha256: $$(sha256sum < $(CAPSIM) | cut -d' ' -f1)") > $@.new
+	@if cmp -s $@.new $@; then rm -f $@.new; else mv -f $@.new $@; echo "run options changed: $(RUNDIR)/.run-options"; fi
+
+FORCE:
+
+# One simulation: written to NAME.tmp, moved into place only when complete.
+$(RUNDIR)/%/summary.json: scenes/%.ini $(RUNDIR)/.run-options
+	@rm -rf $(RUNDIR)/$*.tmp
+	@echo "run $* ($(MODE)) ..."
+	$(CAPSIM) run $< -o $(RUNDIR)/$*.tmp --threads $(THREADS) --quiet $(RUN_SETS)
+	@grep -q '"status": "completed' $(RUNDIR)/$*.tmp/summary.json || { echo "error: run $* did not complete; see $(RUNDIR)/$*.tmp/summary.json" >&2; exit 1; }
+	@rm -rf $(RUNDIR)/$* && mv $(RUNDIR)/$*.tmp $(RUNDIR)/$*
+	@echo "run $* done: $$(grep -o '"wall_seconds": [0-9.]*' $@)"
+
+# -------------------------------------------------------------- render
+NEED_RENDER = @$(CAPSIM) render --help >/dev/null 2>&1 || { echo "error: $@ needs 'capsim render', which '$(CAPSIM)' does not have; build the renderer or pass CAPSIM=/path/to/capsim-with-render. No image written." >&2; exit 1; }
+
+# ------------------------------------------------------------- figures
+fig3: $(FIGDIR)/fig3.pdf
+$(FIGDIR)/fig3.pdf $(FIGDIR)/fig3.png &: $(SCRIPTS)/fig3.py $(COMMON) $(call summ,validation)
+	$(NEED_RENDER)
+	$(PY) $(SCRIPTS)/fig3.py $(ARGS) --capsim $(CAPSIM) --out $(FIGDIR)/fig3
+
+fig4: $(FIGDIR)/fig4.pdf
+$(FIGDIR)/fig4.pdf $(FIGDIR)/fig4.png &: $(SCRIPTS)/fig4.py $(COMMON) $(REFDATA) $(call summ,validation empty-shell)
+	$(PY) $(SCRIPTS)/fig4.py $(ARGS) --out $(FIGDIR)/fig4
+
+fig5: $(FIGDIR)/fig5.pdf
+$(FIGDIR)/fig5.pdf $(FIGDIR)/fig5.png &: $(SCRIPTS)/fig5.py $(COMMON) $(call summ,validation)
+	$(NEED_RENDER)
+	$(PY) $(SCRIPTS)/fig5.py $(ARGS) --capsim $(CAPSIM) --out $(FIGDIR)/fig5
+
+fig6: $(FIGDIR)/fig6.pdf
+$(FIGDIR)/fig6.pdf $(FIGDIR)/fig6.png &: $(SCRIPTS)/fig6.py $(SCRIPTS)/stages.py $(COMMON) $(call summ,validation)
+	$(NEED_RENDER)
+	$(PY) $(SCRIPTS)/fig6.py $(ARGS) --capsim $(CAPSIM) --out $(FIGDIR)/fig6
+
+fig7: $(FIGDIR)/fig7.pdf
+$(FIGDIR)/fig7.pdf $(FIGDIR)/fig7.png &: $(SCRIPTS)/fig7.py $(COMMON) $(REFDATA) $(call summ,$(GRID))
+	$(PY) $(SCRIPTS)/fig7.py $(ARGS) --out $(FIGDIR)/fig7
+
+fig8: $(FIGDIR)/fig8.pdf
+$(FIGDIR)/fig8.pdf $(FIGDIR)/fig8.png &: $(SCRIPTS)/fig8.py $(SCRIPTS)/fracture_mode.py $(COMMON) $(call summ,$(GRID))
+	$(NEED_RENDER)
+	$(PY) $(SCRIPTS)/fig8.py $(ARGS) --capsim $(CAPSIM) --out $(FIGDIR)/fig8
+
+# -------------------------------------------------------------- tables
+table1: $(FIGDIR)/table1.md
+$(FIGDIR)/table1.md $(FIGDIR)/table1.tsv &: $(SCRIPTS)/table1.py $(COMMON) $(REFDATA) DEVIATIONS.md $(call summ,validation)
+	$(PY) $(SCRIPTS)/table1.py $(ARGS) --out $(FIGDIR)/table1
+
+table2: $(FIGDIR)/table2.md
+$(FIGDIR)/table2.md $(FIGDIR)/table2.tsv &: $(SCRIPTS)/table2.py $(SCRIPTS)/fracture_mode.py $(COMMON) $(REFDATA) $(ALLSUMM)
+	$(PY) $(SCRIPTS)/table2.py $(ARGS) --out $(FIGDIR)/table2
+
+# -------------------------------------------------------------- report
+CLAIMDATA := $(REF)/claims.tsv $(REF)/claim_tolerances.tsv $(REFDATA)
+
+claims: $(FIGDIR)/claims.tsv
+$(FIGDIR)/claims.tsv $(FIGDIR)/claims.json &: $(SCRIPTS)/claims.py $(SCRIPTS)/fracture_mode.py $(SCRIPTS)/stages.py $(COMMON) $(CLAIMDATA) $(ALLSUMM)
+	$(PY) $(SCRIPTS)/claims.py $(ARGS) --out $(FIGDIR)/claims
+
+# One claim, running only the simulations it needs: make claim-C4
+.SECONDEXPANSION:
+claim-C%: $(SCRIPTS)/claims.py $(COMMON) $(CLAIMDATA) $$(call summ,$$(shell $(PYTHON) -B $(SCRIPTS)/claims.py --runs-of C$$*))
+	@$(PY) $(SCRIPTS)/claims.py $(ARGS) --only C$*
+
+REPORT_INPUTS := $(foreach f,$(FIGS),$(FIGDIR)/$(f).png) $(FIGDIR)/table1.md $(FIGDIR)/table2.md $(FIGDIR)/claims.tsv
+
+report: $(REPORT).md
+$(REPORT).md $(REPORT).html &: $(SCRIPTS)/report.py $(COMMON) $(CLAIMDATA) $(REPORT_INPUTS) $(ALLSUMM) DEVIATIONS.md
+	$(PY) $(SCRIPTS)/report.py $(ARGS) --capsim $(CAPSIM) --figdir $(FIGDIR) --out $(REPORT)
+
+# --------------------------------------------------------------- clean
+clean:
+	rm -rf $(FIGDIR) $(if $(filter quick,$(MODE)),$(REPORT).md $(REPORT).html)
+
+clean-runs:
+	rm -rf $(RUNDIR)

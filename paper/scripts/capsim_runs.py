@@ -1,0 +1,316 @@
+"""Shared helpers of the paper stage: read capsim run files, the paper's
+reference data and the claim tolerances; save figures; call `capsim render`.
+
+Nothing here computes physics: every number comes from run.h5 /
+summary.json as capsim wrote them (docs/file-format.md), or from the data
+files in reference_data/. Frame selection and display ranges are the only
+choices made here, and they are documented in paper/DEVIATIONS.md (D13-D15).
+"""
+import configparser
+import json
+import math
+import os
+import shutil
+import subprocess
+import sys
+
+import h5py
+import numpy as np
+
+# The eleven runs of the paper stage (scenes/NAME.ini -> RUNDIR/NAME/).
+GRID_KB = (1.56, 4.67, 14.0)           # N/m, Sec. 2.4
+GRID_RMAX = (1.03, 1.2, 1.27)          # r_max / r0, Sec. 2.4
+
+
+def kb_label(kb):
+    return "14" if kb == 14.0 else ("%g" % kb)
+
+
+def grid_name(kb, rmax):
+    return "grid-kb%s-rmax%g" % (kb_label(kb), rmax)
+
+
+GRID_RUNS = [grid_name(kb, r) for kb in GRID_KB for r in GRID_RMAX]
+ALL_RUNS = ["validation", "empty-shell"] + GRID_RUNS
+
+H5_OBS = "/observables"
+H5_PART = "/particles/capsule"
+SPECIES_FLUID, SPECIES_SHELL = 0, 1
+
+
+def die(msg):
+    print("error: " + msg, file=sys.stderr)
+    sys.exit(1)
+
+
+# ----------------------------------------------------------------- runs
+class Run:
+    """One capsim run directory (run.h5 + summary.json)."""
+
+    def __init__(self, rundir, name):
+        self.name = name
+        self.dir = os.path.join(rundir, name)
+        self.h5path = os.path.join(self.dir, "run.h5")
+        sp = os.path.join(self.dir, "summary.json")
+        if not os.path.exists(sp) or not os.path.exists(self.h5path):
+            die("run '%s' is missing (%s); run `make -C paper %s` first"
+                % (name, sp, sp))
+        with open(sp) as f:
+            self.summary = json.load(f)
+        self._obs = None
+        self._frames = None
+        with h5py.File(self.h5path, "r") as f:
+            a = f["/parameters/capsim"].attrs
+            self.attrs = {k: _decode(v) for k, v in a.items()}
+        cp = configparser.ConfigParser(inline_comment_prefixes=("#",))
+        cp.read_string(self.attrs["config"])
+        self.config = cp
+        self.H0 = float(self.attrs["capsule_height_m"])
+
+    # configuration of the run, as resolved by capsim
+    def cfg(self, key, cast=float):
+        sec, k = key.split(".", 1)
+        v = self.config.get(sec, k)
+        return cast(v) if cast is not None else v
+
+    @property
+    def kb(self):
+        return self.cfg("shell.spring_constant")
+
+    @property
+    def rmax(self):
+        return self.cfg("shell.break_ratio")
+
+    @property
+    def filled(self):
+        return self.cfg("fluid.enabled", str).strip().lower() == "true"
+
+    def s(self, key):
+        """summary.json value (None when null)."""
+        return self.summary.get(key)
+
+    # observables: dict name -> (time, value)
+    @property
+    def obs(self):
+        if self._obs is None:
+            self._obs = {}
+            with h5py.File(self.h5path, "r") as f:
+                for name, g in f[H5_OBS].items():
+                    self._obs[name] = (g["time"][:], g["value"][:])
+        return self._obs
+
+    def series(self, name):
+        return self.obs[name][1]
+
+    @property
+    def disp_percent(self):
+        return self.series("displacement_percent")
+
+    @property
+    def force_N(self):
+        return self.series("plate_force")
+
+    # frames
+    @property
+    def frame_times(self):
+        if self._frames is None:
+            with h5py.File(self.h5path, "r") as f:
+                self._frames = f[H5_PART + "/position/time"][:]
+        return self._frames
+
+    @property
+    def n_frames(self):
+        return len(self.frame_times)
+
+    def at_frames(self, name):
+        """An observable interpolated at the frame times (display only)."""
+        t, v = self.obs[name]
+        return np.interp(self.frame_times, t, v)
+
+    @property
+    def frame_disp_percent(self):
+        return self.at_frames("displacement_percent")
+
+    def frame_nearest_disp(self, disp_fraction):
+        d = self.frame_disp_percent
+        return int(np.argmin(np.abs(d - 100.0 * disp_fraction)))
+
+    def frame_at_or_after_disp(self, disp_fraction):
+        d = self.frame_disp_percent
+        idx = np.nonzero(d >= 100.0 * disp_fraction - 1e-9)[0]
+        return int(idx[0]) if len(idx) else self.n_frames - 1
+
+    def frame_field(self, frame, name):
+        with h5py.File(self.h5path, "r") as f:
+            return f[H5_PART + "/" + name + "/value"][frame]
+
+    def label(self):
+        if self.name == "validation":
+            return "validation (kb = %g N/m, r_max = %g r0)" % (self.kb, self.rmax)
+        if self.name == "empty-shell":
+            return "empty shell (kb = %g N/m, r_max = %g r0)" % (self.kb, self.rmax)
+        return "kb = %g N/m, r_max = %g r0" % (self.kb, self.rmax)
+
+
+def _decode(v):
+    if isinstance(v, bytes):
+        return v.decode()
+    if isinstance(v, np.ndarray) and v.dtype.kind == "S":
+        return [x.decode() for x in v]
+    if isinstance(v, np.generic):
+        return v.item()
+    return v
+
+
+def load_runs(rundir, names):
+    return {n: Run(rundir, n) for n in names}
+
+
+# ------------------------------------------------------ reference data
+def read_tsv(path):
+    """Rows of a '#'-commented TSV whose last comment line before the data
+    is the header ('# name<TAB>value...')."""
+    header, rows = None, []
+    with open(path) as f:
+        for line in f:
+            line = line.rstrip("\n")
+            if not line.strip():
+                continue
+            if line.startswith("#"):
+                cand = line[1:].strip()
+                if "\t" in cand:
+                    header = [c.strip() for c in cand.split("\t")]
+                continue
+            cells = line.split("\t")
+            if header is None:
+                die("%s: no header line before the data" % path)
+            cells += [""] * (len(header) - len(cells))
+            rows.append(dict(zip(header, cells)))
+    return rows
+
+
+def paper_values(refdir):
+    out = {}
+    for r in read_tsv(os.path.join(refdir, "paper_values.tsv")):
+        out[r["name"]] = r
+    return out
+
+
+def paper_value(refdir_or_dict, name):
+    d = refdir_or_dict if isinstance(refdir_or_dict, dict) else paper_values(refdir_or_dict)
+    if name not in d:
+        die("reference_data/paper_values.tsv has no '%s'" % name)
+    return float(d[name]["value"])
+
+
+def tolerances(refdir, mode):
+    out = {}
+    for r in read_tsv(os.path.join(refdir, "claim_tolerances.tsv")):
+        if r["mode"] == mode:
+            out[r["claim"]] = r
+    return out
+
+
+def claims(refdir):
+    return read_tsv(os.path.join(refdir, "claims.tsv"))
+
+
+# ------------------------------------------------------------- figures
+def mpl():
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    plt.rcParams.update({
+        "font.size": 10, "axes.grid": True, "grid.alpha": 0.3,
+        "savefig.dpi": 150, "figure.dpi": 100, "pdf.fonttype": 42,
+        "savefig.bbox": "tight",
+    })
+    return plt
+
+
+def ensure_outdir(outbase):
+    """Create the directory of an output path (None or '' for none)."""
+    if outbase:
+        os.makedirs(os.path.dirname(os.path.abspath(outbase)), exist_ok=True)
+
+
+def save(fig, outbase):
+    os.makedirs(os.path.dirname(os.path.abspath(outbase)), exist_ok=True)
+    for ext in ("pdf", "png"):
+        fig.savefig("%s.%s" % (outbase, ext),
+                    metadata={"Creator": "capsim paper stage"} if ext == "pdf" else None)
+    print("wrote %s.pdf, %s.png" % (outbase, outbase))
+
+
+def mode_note(mode):
+    return "" if mode == "full" else "  [QUICK resolution, dL = 1.6 um: not the paper's]"
+
+
+def nl_note(mode):
+    """The QUICK note on a line of its own (empty at full resolution)."""
+    return "" if mode == "full" else "\n" + mode_note(mode).strip()
+
+
+# -------------------------------------------------------------- render
+def check_render(capsim):
+    if not capsim or not (os.path.exists(capsim) or shutil.which(capsim)):
+        die("capsim binary '%s' not found (set CAPSIM=/path/to/capsim)" % capsim)
+    r = subprocess.run([capsim, "render", "--help"], stdout=subprocess.DEVNULL,
+                       stderr=subprocess.DEVNULL)
+    if r.returncode != 0:
+        die("'%s' has no working 'render' subcommand, so the rendered figures "
+            "(fig3, fig5, fig6, fig8) cannot be made. Build the renderer "
+            "(capsim render) or pass CAPSIM=/path/to/a/capsim-with-render. "
+            "No image was written." % capsim)
+
+
+def render(capsim, run, out, frame, view, color, size="800x800",
+           extra=()):
+    """Render one frame of a run with `capsim render`; returns the PNG path."""
+    os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
+    cmd = [capsim, "render", run.h5path, "--frame", str(frame),
+           "--view", view, "--color", color, "--size", size,
+           "--title", "", "-q", "-o", out] + list(extra)
+    r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                       universal_newlines=True)
+    if r.returncode != 0 or not os.path.exists(out):
+        die("capsim render failed (%s):\n%s%s" % (" ".join(cmd), r.stdout, r.stderr))
+    return out
+
+
+def imread(path):
+    import matplotlib.image as mpimg
+    return mpimg.imread(path)
+
+
+def fmt(x, nd=3):
+    """Compact number formatting for tables; None -> '-'."""
+    if x is None or (isinstance(x, float) and math.isnan(x)):
+        return "-"
+    if isinstance(x, (int, np.integer)):
+        return str(int(x))
+    return "%.*g" % (nd, x)
+
+
+def cell(text):
+    """A markdown table cell: pipes escaped."""
+    return str(text).replace("|", "\\|")
+
+
+def pct(frac, nd=1):
+    return "-" if frac is None else "%.*f %%" % (nd, 100.0 * frac)
+
+
+def mN(newton, nd=3):
+    return "-" if newton is None else "%.*g mN" % (nd, 1e3 * newton)
+
+
+def common_args(desc, out_required=True):
+    import argparse
+    p = argparse.ArgumentParser(description=desc)
+    p.add_argument("--runs", required=True, help="run directory (paper/runs or runs-quick)")
+    p.add_argument("--out", required=out_required, help="output path without extension")
+    p.add_argument("--mode", choices=("full", "quick"), default="full")
+    p.add_argument("--ref", default=os.path.join(os.path.dirname(__file__), "..", "..", "reference_data"))
+    p.add_argument("--capsim", default=None, help="capsim binary (for render)")
+    return p

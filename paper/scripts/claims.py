@@ -1,0 +1,311 @@
+#!/usr/bin/python3
+"""Check every claim of reference_data/claims.tsv (MODEL_NOTES.md's
+"reported results" list) against the runs, with the tolerances of
+reference_data/claim_tolerances.tsv for the mode (full or quick).
+
+capsim's value comes from summary.json and the run.h5 observables as capsim
+wrote them; the only analysis here is reading off, interpolating, ordering,
+fitting a power law to the early force curve (C10) and counting cracks
+(fracture_mode.py). How each claim is measured: paper/DEVIATIONS.md D16.
+
+Writes OUT.tsv and OUT.json (all claims), or with --only CN prints one
+claim; --runs-of CN prints the runs claim CN needs (for the Makefile).
+A failed claim is a result, not an error: the exit status is 0 either way.
+"""
+import json
+import math
+import sys
+
+import numpy as np
+
+import capsim_runs as cr
+import fracture_mode as fm
+
+K = lambda kb, r: cr.grid_name(kb, r)
+KB47 = 4.67
+
+# claim -> (runs needed, deviations that bear on it)
+NEEDS = {
+    "C1": ([K(KB47, 1.03)], "D1, D5, D7"),
+    "C2": ([K(KB47, 1.03)], "D1, D5, D7"),
+    "C3": ([K(KB47, 1.2)], "D1, D5, D7"),
+    "C4": ([K(KB47, 1.2)], "D1, D5, D7"),
+    "C5": (cr.GRID_RUNS, "D5, D10"),
+    "C6": (cr.GRID_RUNS, "D5, D10"),
+    "C7": ([K(kb, r) for kb in (1.56, 14.0) for r in cr.GRID_RMAX], "D5, D10"),
+    "C8": ([K(14.0, r) for r in cr.GRID_RMAX], "D6, D10, D13"),
+    "C9": ([K(1.56, r) for r in cr.GRID_RMAX], "D6, D10, D13"),
+    "C10": (["validation"], "D6, D7"),
+    "C11": (["validation"], "D5"),
+    "C12": (["validation", "empty-shell"], "D2, D5"),
+    "C13": (["validation"], "D2, D5"),
+    "C14": (["validation"], "D5, D11"),
+    "C15": (["validation"], "D7"),
+}
+
+
+def no_rupture(run):
+    return "no rupture by %.0f %% (peak force %s at %s)" % (
+        100 * run.s("final_displacement"), cr.mN(run.s("peak_force_N")),
+        cr.pct(run.s("displacement_at_peak")))
+
+
+# Each returns (capsim text, metric, extra condition ok, note)
+def c_rupture_disp(runs, name):
+    r = runs[name]
+    rd = r.s("rupture_displacement")
+    if rd is None:
+        return no_rupture(r), None, True, ""
+    return "%s (%s)" % (cr.pct(rd), name), rd, True, "first broken bond at %s" % cr.pct(r.s("first_break_displacement"))
+
+
+def c_force(runs, name):
+    r = runs[name]
+    f = r.s("peak_force_N")
+    rd = r.s("rupture_displacement")
+    note = ("peak at %s; " % cr.pct(r.s("displacement_at_peak"))) + (
+        "rupture at %s with %s" % (cr.pct(rd), cr.mN(r.s("rupture_force_N"))) if rd is not None
+        else "no rupture by %.0f %%: the peak is the force at the end of the run" % (100 * r.s("final_displacement")))
+    return "%s (peak force, %s)" % (cr.mN(f), name), f, True, note
+
+
+def c_order(runs, key):
+    ok_all, parts = True, []
+    for kb in cr.GRID_KB:
+        vals = []
+        for rm in cr.GRID_RMAX:
+            v = runs[K(kb, rm)].s(key)
+            vals.append(math.inf if v is None else v)
+        if key == "rupture_displacement":
+            txt = ", ".join("none" if math.isinf(v) else "%.1f %%" % (100 * v) for v in vals)
+        else:
+            txt = ", ".join("%.3g mN" % (1e3 * v) for v in vals)
+        ok = all(vals[i] < vals[i + 1] for i in range(2))
+        ok_all &= ok
+        parts.append("kb %g: %s (%s)" % (kb, txt, "ordered" if ok else "not ordered"))
+    nr = sum(runs[n].s("rupture_displacement") is not None for n in cr.GRID_RUNS)
+    note = "values for r_max = 1.03, 1.2, 1.27 r0; %d of 9 runs ruptured" % nr
+    if key == "peak_force_N" and nr < 9:
+        note += " (for the others the peak force is the force at the end of the run, not a breaking load)"
+    return "; ".join(parts), ok_all, True, note
+
+
+def c_spread(runs):
+    spread = {}
+    for kb in (1.56, 14.0):
+        f = [runs[K(kb, r)].s("peak_force_N") for r in cr.GRID_RMAX]
+        spread[kb] = (f[2] - f[0]) / f[2]
+    ratio = spread[14.0] / spread[1.56] if spread[1.56] != 0 else math.inf
+    nr = sum(runs[K(kb, r)].s("rupture_displacement") is not None for kb in (1.56, 14.0) for r in cr.GRID_RMAX)
+    return ("relative peak-force spread over r_max: %.3g at kb 14, %.3g at kb 1.56; ratio %.3g"
+            % (spread[14.0], spread[1.56], ratio)), ratio, True, \
+        "(F(1.27) - F(1.03)) / F(1.27); %d of these 6 runs ruptured" % nr
+
+
+def c_cracks(runs, kb):
+    ms = [fm.fracture_mode(runs[K(kb, r)].h5path) for r in cr.GRID_RMAX]
+    txt = "; ".join("r_max %g: %s" % (r, m["mode"]) for r, m in zip(cr.GRID_RMAX, ms))
+    return txt, [m["cracks"] for m in ms], True, "crack = damage cluster of >= %d particles (D13)" % ms[0]["min_cluster"]
+
+
+def c_exponent(runs):
+    r = runs["validation"]
+    d, f = r.disp_percent, r.force_N
+    hi = 10.0
+    fb = r.s("first_break_displacement")
+    if fb is not None:
+        hi = min(hi, 100 * fb)
+    sel = (d >= 1.0) & (d <= hi) & (f > 0)
+    if sel.sum() < 5:
+        return "too few points in 1-%.1f %% for a fit" % hi, None, True, ""
+    k, _ = np.polyfit(np.log(d[sel]), np.log(f[sel]), 1)
+    return ("%.2f (fit over %.1f-%.1f %% of H0, %d points)" % (k, d[sel].min(), d[sel].max(), sel.sum()),
+            k, True, "")
+
+
+def c_regions(runs):
+    r = runs["validation"]
+    f = r.force_N
+    i = int(np.argmax(f))
+    drop = 1.0 - (f[i:].min() / f[i]) if i < len(f) - 1 and f[i] > 0 else 0.0
+    fb, rd = r.s("first_break_displacement"), r.s("rupture_displacement")
+    inelastic = fb is not None and rd is not None and fb < rd
+    txt = "first break %s, rupture %s, force drop after the peak %.0f %% of the peak" % (
+        cr.pct(fb), cr.pct(rd) if rd is not None else "none", 100 * drop)
+    note = "" if rd is not None else "no rupture: the third region (rupture and collapse) is missing"
+    return txt, drop, inelastic, note
+
+
+def c_empty(runs):
+    v, e = runs["validation"], runs["empty-shell"]
+    at = 50.0
+    if v.disp_percent.max() < at or e.disp_percent.max() < at:
+        return "a run ended before 50 %", None, True, ""
+    fv = np.interp(at, v.disp_percent, v.force_N)
+    fe = np.interp(at, e.disp_percent, e.force_N)
+    ratio = fv / fe if fe > 0 else math.inf
+    return ("F_filled / F_empty at 50 %% of H0 = %.3g / %.3g mN = %.2f"
+            % (1e3 * fv, 1e3 * fe, ratio)), ratio, True, ""
+
+
+def _ranks(x):
+    r = np.empty(len(x))
+    r[np.argsort(x, kind="mergesort")] = np.arange(len(x))
+    return r
+
+
+def c_pressure_rises(runs):
+    r = runs["validation"]
+    d, p = r.disp_percent, r.series("mean_fluid_pressure")
+    rd = r.s("rupture_displacement")
+    sel = d <= (100 * rd if rd is not None else d.max())
+    rho = float(np.corrcoef(_ranks(d[sel]), _ranks(p[sel]))[0, 1])
+    p0, p1 = p[0], p[sel][-1]
+    return ("Spearman %.2f up to %s; mean fluid pressure %.3g Pa -> %.3g Pa"
+            % (rho, "rupture" if rd is not None else "the end", p0, p1)), rho, p1 > p0, ""
+
+
+def c_pressure_falls(runs):
+    r = runs["validation"]
+    p = r.series("mean_fluid_pressure")
+    rd = r.s("rupture_displacement")
+    i = int(np.argmax(p))
+    drop = 1.0 - p[-1] / p[i] if p[i] > 0 else 0.0
+    txt = "max %.3g Pa at %.1f %%, end %.3g Pa (drop %.0f %%)" % (p[i], r.disp_percent[i], p[-1], 100 * drop)
+    if rd is None:
+        return txt + "; no rupture", drop, False, "the shell never broke open (> 1 % fluid out)"
+    return txt + "; rupture at %s" % cr.pct(rd), drop, True, ""
+
+
+def c_convention(runs):
+    r = runs["validation"]
+    return ("displacement_percent = plate travel since contact / H0, H0 = %.3g um"
+            % (1e6 * r.H0)), None, True, "by construction"
+
+
+FUNCS = {
+    "C1": lambda R: c_rupture_disp(R, K(KB47, 1.03)),
+    "C2": lambda R: c_force(R, K(KB47, 1.03)),
+    "C3": lambda R: c_rupture_disp(R, K(KB47, 1.2)),
+    "C4": lambda R: c_force(R, K(KB47, 1.2)),
+    "C5": lambda R: c_order(R, "rupture_displacement"),
+    "C6": lambda R: c_order(R, "peak_force_N"),
+    "C7": c_spread,
+    "C8": lambda R: c_cracks(R, 14.0),
+    "C9": lambda R: c_cracks(R, 1.56),
+    "C10": c_exponent,
+    "C11": c_regions,
+    "C12": c_empty,
+    "C13": c_pressure_rises,
+    "C14": c_pressure_falls,
+    "C15": c_convention,
+}
+
+
+def evaluate(cid, claim, tol, runs, pv):
+    text, metric, extra, note = FUNCS[cid](runs)
+    kind, t = tol["kind"], tol["tolerance"]
+    paper = None
+    if claim["paper_value_ref"]:
+        paper = cr.paper_value(pv, claim["paper_value_ref"])
+    diff = "-"
+    if kind == "abs":
+        ok = metric is not None and abs(metric - paper) <= float(t)
+        if metric is not None:
+            diff = "%+.1f points of H0" % (100 * (metric - paper)) if "displacement" in claim["paper_value_ref"] \
+                else "%+.3g" % (metric - paper)
+        tol_txt = ("+/- %g points of H0" % (100 * float(t))) if "displacement" in claim["paper_value_ref"] \
+            else "+/- %g" % float(t)
+    elif kind == "rel":
+        ok = metric is not None and abs(metric / paper - 1) <= float(t)
+        if metric is not None:
+            diff = "%+.0f %% (%s)" % (100 * (metric / paper - 1), cr.mN(metric - paper))
+        tol_txt = "+/- %g %%" % (100 * float(t))
+    elif kind == "order":
+        ok = bool(metric)
+        tol_txt = "strict ordering"
+    elif kind == "greater":
+        ok = metric is not None and metric > float(t)
+        diff = "-" if metric is None else "%.3g vs > %g" % (metric, float(t))
+        tol_txt = "> %g" % float(t)
+    elif kind == "atleast" and isinstance(metric, list):
+        ok = all(v >= float(t) for v in metric)
+        diff = "cracks %s vs >= %g" % (metric, float(t))
+        tol_txt = ">= %g in every run" % float(t)
+    elif kind == "atleast":
+        ok = metric is not None and metric >= float(t)
+        diff = "-" if metric is None else "%.3g vs >= %g" % (metric, float(t))
+        tol_txt = ">= %g" % float(t)
+    elif kind == "equal":
+        vals = metric if isinstance(metric, list) else [metric]
+        ok = all(v == int(t) for v in vals)
+        diff = "cracks %s vs %s" % (vals, t)
+        tol_txt = "== %s in every run" % t
+    elif kind == "convention":
+        ok = True
+        tol_txt = "convention"
+    else:
+        cr.die("claim_tolerances.tsv: unknown kind '%s' for %s" % (kind, cid))
+    ok = bool(ok and extra)
+    return {
+        "claim": cid, "statement": claim["statement"], "source": claim["source"],
+        "runs": ", ".join(NEEDS[cid][0]) if len(NEEDS[cid][0]) < 4 else "%d grid runs" % len(NEEDS[cid][0]),
+        "paper": claim["paper_value"], "capsim": text, "difference": diff,
+        "tolerance": tol_txt, "tolerance_reason": tol["reason"],
+        "result": "pass" if ok else "FAIL", "deviations": NEEDS[cid][1], "note": note,
+    }
+
+
+def main():
+    if len(sys.argv) == 3 and sys.argv[1] == "--runs-of":
+        cid = sys.argv[2]
+        if cid not in NEEDS:
+            cr.die("unknown claim %s (C1-C%d)" % (cid, len(NEEDS)))
+        print(" ".join(NEEDS[cid][0]))
+        return
+    p = cr.common_args(__doc__, out_required=False)
+    p.add_argument("--only", default=None)
+    a = p.parse_args()
+    cr.ensure_outdir(a.out)
+    pv = cr.paper_values(a.ref)
+    tols = cr.tolerances(a.ref, a.mode)
+    claims = cr.claims(a.ref)
+    ids = [c["claim"] for c in claims]
+    if set(ids) != set(FUNCS):
+        cr.die("claims.tsv lists %s, claims.py checks %s" % (sorted(ids), sorted(FUNCS)))
+    if not a.only and not a.out:
+        cr.die("--out is required without --only")
+    if a.only:
+        claims = [c for c in claims if c["claim"] == a.only]
+        if not claims:
+            cr.die("unknown claim %s" % a.only)
+    need = sorted({n for c in claims for n in NEEDS[c["claim"]][0]})
+    runs = cr.load_runs(a.runs, need)
+    res = []
+    for c in claims:
+        if c["claim"] not in tols:
+            cr.die("claim_tolerances.tsv has no %s for mode %s" % (c["claim"], a.mode))
+        res.append(evaluate(c["claim"], c, tols[c["claim"]], runs, pv))
+    if a.only:
+        r = res[0]
+        print("%s %s [%s]: %s\n  paper:      %s\n  capsim:     %s\n  difference: %s\n  tolerance:  %s\n  deviations: %s%s"
+              % (r["claim"], r["result"], a.mode, r["statement"], r["paper"], r["capsim"],
+                 r["difference"], r["tolerance"], r["deviations"],
+                 ("\n  note:       " + r["note"]) if r["note"] else ""))
+        return
+    cols = ["claim", "result", "statement", "paper", "capsim", "difference", "tolerance",
+            "deviations", "runs", "note", "source", "tolerance_reason"]
+    with open(a.out + ".tsv", "w") as f:
+        f.write("# " + "\t".join(cols) + "\n")
+        for r in res:
+            f.write("\t".join(str(r[c]).replace("\t", " ") for c in cols) + "\n")
+    with open(a.out + ".json", "w") as f:
+        json.dump({"mode": a.mode, "claims": res}, f, indent=1)
+    npass = sum(r["result"] == "pass" for r in res)
+    print("wrote %s.tsv, %s.json: %d of %d claims pass (%s)" % (a.out, a.out, npass, len(res), a.mode))
+    for r in res:
+        print("  %-4s %-4s %s" % (r["claim"], r["result"], r["capsim"]))
+
+
+if __name__ == "__main__":
+    main()
