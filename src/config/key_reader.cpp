@@ -52,12 +52,6 @@ void KeyReader::record(KeySpec spec, std::string resolved) {
   specs_.push_back(std::move(spec));
 }
 
-std::string KeyReader::origin(const std::string& key) const {
-  ConfigSource& s = source_;
-  const ConfigEntry* e = s.take(key);
-  return e ? e->origin : "default";
-}
-
 double KeyReader::number(const std::string& key, double def, const std::string& unit, Range range,
                          const std::string& meaning) {
   double v = def;

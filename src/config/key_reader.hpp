@@ -64,8 +64,6 @@ class KeyReader {
   const std::vector<KeySpec>& specs() const { return specs_; }
   // "key = value" lines of every key as resolved, grouped by section.
   std::string resolved_ini() const;
-  // The origin of a key's value: file:line, --set, or "default".
-  std::string origin(const std::string& key) const;
 
  private:
   [[noreturn]] void fail(const std::string& key, const ConfigEntry& e, const std::string& expected) const;

@@ -14,16 +14,6 @@ const char* kind_name(Kind k) {
   return "?";
 }
 
-IndexRange ParticleSystem::range(Kind k) const {
-  switch (k) {
-    case Kind::Fluid: return fluid;
-    case Kind::Shell: return shell;
-    case Kind::LowerPlate: return lower_plate;
-    case Kind::UpperPlate: return upper_plate;
-  }
-  return {};
-}
-
 std::uint32_t ParticleSystem::add(Kind k, const Vec3& x, double m) {
   if (!kind.empty() && static_cast<int>(k) < static_cast<int>(kind.back()))
     throw Error("internal: particles must be added in kind order");

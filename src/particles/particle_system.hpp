@@ -10,7 +10,6 @@
 namespace capsim {
 
 enum class Kind : std::uint8_t { Fluid = 0, Shell = 1, LowerPlate = 2, UpperPlate = 3 };
-inline constexpr int kKindCount = 4;
 const char* kind_name(Kind k);
 
 struct IndexRange {
@@ -33,7 +32,6 @@ struct ParticleSystem {
   IndexRange fluid, shell, lower_plate, upper_plate;
 
   std::size_t size() const { return position.size(); }
-  IndexRange range(Kind k) const;
   // Appends n particles of one kind; kinds must be added in enum order.
   std::uint32_t add(Kind k, const Vec3& x, double m);
   void finish();  // sizes the derived arrays once all particles are added

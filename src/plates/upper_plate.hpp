@@ -21,8 +21,6 @@ class UpperPlate {
   void drift(double t, double dt);
   // Half kick of the force-driven plate under its current load.
   void kick(double half_dt, double load, double t);
-  // Restores the state (restart).
-  void set_state(double z, double v) { z_ = z; v_ = v; }
   bool force_driven() const { return params_.drive == PlateDrive::Force; }
 
  private:

@@ -120,7 +120,6 @@ Scene build_scene(const SceneConfig& c) {
   // Plates start exactly at contact distance sigma from the outermost shell sites.
   s.plates.lower_z = z_min - c.sigma();
   s.plates.upper_z = z_max + c.sigma() + c.plates.clearance;
-  s.plates.areal_density = 1.0 / (dl * dl);
   if (c.plates.model == PlateModel::Particles) {
     add_plate(c, Kind::LowerPlate, s.plates.lower_z, -1.0, p);
     add_plate(c, Kind::UpperPlate, s.plates.upper_z, +1.0, p);

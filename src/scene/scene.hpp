@@ -9,7 +9,6 @@ namespace capsim {
 struct PlateGeometry {
   double lower_z = 0;        // m, plane of the lower plate's contact layer (fixed)
   double upper_z = 0;        // m, plane of the upper plate's contact layer (moves)
-  double areal_density = 0;  // 1/m^2, particles per area of one layer (analytic walls use it)
 };
 
 struct Scene {

@@ -326,17 +326,4 @@ Observables Simulation::observe() const {
   return o;
 }
 
-void Simulation::restore(double time, std::int64_t step, double dt, double plate_z, double plate_v,
-                         double contact_gap) {
-  time_ = time;
-  step_ = step;
-  dt_ = dt;
-  plate_.set_state(plate_z, plate_v);
-  move_upper_plate_particles();
-  contact_gap_ = contact_gap;
-  compressing_ = time_ >= compression_start_;
-  neighbors_.build(scene_.particles);
-  compute_forces();
-}
-
 }  // namespace capsim

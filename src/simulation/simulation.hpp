@@ -63,8 +63,6 @@ class Simulation {
   double displacement() const;
   double contact_gap() const { return contact_gap_; }
   StabilityLimits stability_limits() const;
-  // Restores time, step, dt and the plate state (restart).
-  void restore(double time, std::int64_t step, double dt, double plate_z, double plate_v, double contact_gap);
 
  private:
   NeighborPlan neighbor_plan() const;
