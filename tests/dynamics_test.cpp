@@ -29,16 +29,29 @@ TEST(Dynamics, FilledCapsuleAtRestStaysAtRest) {
   EXPECT_EQ(sim.loads().upper, 0.0);
 }
 
-TEST(Dynamics, UndampedSpringNetworkConservesEnergy) {
-  // Empty shell, no contact, random velocities; velocity Verlet at fixed
-  // dt = 5e-11 s (omega dt ~ 0.02): total energy within 1e-3 of its start.
-  Simulation sim(test::config_with(test::coarse({"fluid.enabled=false", "plates.model=wall", "plates.clearance=1e-5",
-                                                 "plates.speed=1e-6", "integrator.timestep=fixed",
-                                                 "integrator.dt=5e-11", "shell.break_ratio=10"})));
-  std::mt19937 rng(1);
+namespace {
+
+// An empty coarse shell with no contact, fixed dt = 5e-11 s (omega dt ~ 0.02),
+// and random shell velocities (0.02 m/s rms per component).
+SceneConfig free_shell(const std::string& extra) {
+  return test::config_with(test::coarse({"fluid.enabled=false", "plates.model=wall", "plates.clearance=1e-5",
+                                         "plates.speed=1e-6", "integrator.timestep=fixed", "integrator.dt=5e-11",
+                                         extra}));
+}
+
+void shake_shell(Simulation& sim, unsigned seed) {
+  std::mt19937 rng(seed);
   std::normal_distribution<double> g(0.0, 0.02);
   ParticleSystem& p = sim.particles();
   for (auto i = p.shell.begin; i < p.shell.end; ++i) p.velocity[i] = Vec3(g(rng), g(rng), g(rng));
+}
+
+}  // namespace
+
+TEST(Dynamics, UndampedSpringNetworkConservesEnergy) {
+  // Velocity Verlet on the undamped network: total energy within 1e-3 of its start.
+  Simulation sim(free_shell("shell.break_ratio=10"));
+  shake_shell(sim, 1);
   const double e0 = sim.kinetic_energy() + sim.potential_energy();
   double worst = 0;
   for (int k = 1; k <= 4000; ++k) {
@@ -100,13 +113,9 @@ TEST(Dynamics, FluidThatLeavesTheDomainIsCountedAsReleased) {
 }
 
 TEST(Dynamics, BondDashpotDissipatesAndConservesMomentum) {
-  Simulation sim(test::config_with(test::coarse({"fluid.enabled=false", "plates.model=wall", "plates.clearance=1e-5",
-                                                 "plates.speed=1e-6", "integrator.timestep=fixed",
-                                                 "integrator.dt=5e-11", "shell.damping_ratio=0.2"})));
-  std::mt19937 rng(4);
-  std::normal_distribution<double> g(0.0, 0.02);
-  ParticleSystem& p = sim.particles();
-  for (auto i = p.shell.begin; i < p.shell.end; ++i) p.velocity[i] = Vec3(g(rng), g(rng), g(rng));
+  Simulation sim(free_shell("shell.damping_ratio=0.2"));
+  shake_shell(sim, 4);
+  const ParticleSystem& p = sim.particles();
   auto momentum = [&] {
     Vec3 m = Vec3::Zero();
     for (auto i = p.shell.begin; i < p.shell.end; ++i) m += p.mass[i] * p.velocity[i];
