@@ -38,9 +38,9 @@ void CellGrid::fill(const ParticleSystem& p) {
   }
   for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
   sorted_.resize(start_.back());
-  std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
+  cursor_.assign(start_.begin(), start_.end() - 1);
   for (std::size_t i = 0; i < n; ++i)
-    if (p.active[i]) sorted_[fill[cell_id_[i]]++] = static_cast<std::uint32_t>(i);
+    if (p.active[i]) sorted_[cursor_[cell_id_[i]]++] = static_cast<std::uint32_t>(i);
 }
 
 }  // namespace capsim

@@ -26,7 +26,7 @@ class CellGrid {
   Vec3 lo_ = Vec3::Zero();
   Vec3 inv_size_ = Vec3::Ones();
   std::array<int, 3> dims_{1, 1, 1};
-  std::vector<std::uint32_t> start_, sorted_, cell_id_;
+  std::vector<std::uint32_t> start_, sorted_, cell_id_, cursor_;  // kept between fills: no allocation
 };
 
 }  // namespace capsim

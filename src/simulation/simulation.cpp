@@ -42,6 +42,8 @@ Simulation::Simulation(const SceneConfig& config)
       dt_control_(config.integrator.safety, config.integrator.dt_max, config.integrator.dt_min) {
   ParticleSystem& p = scene_.particles;
   const int threads = omp_get_max_threads();
+  if (threads > OrderedSum::kMaxThreads)
+    throw Error("--threads " + std::to_string(threads) + ": at most " + std::to_string(OrderedSum::kMaxThreads));
   acc_.resize(threads, p.size());
   acc_.track_stiffness = config.integrator.mode == TimestepMode::Adaptive;
   stiffness_.assign(p.size(), 0.0);
