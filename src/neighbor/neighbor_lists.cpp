@@ -9,8 +9,6 @@ namespace capsim {
 
 void NeighborLists::configure(const NeighborPlan& plan, const ParticleSystem& p) {
   plan_ = plan;
-  const double cutoff = std::max({plan.cutoff_ff, plan.cutoff_fs, plan.cutoff_sp}) + plan.skin;
-  grid_.configure(plan.domain_lo, plan.domain_hi, cutoff);
   ff_ = PairList{};
   fs_ = PairList{};
   sp_ = PairList{};
@@ -22,7 +20,34 @@ void NeighborLists::configure(const NeighborPlan& plan, const ParticleSystem& p)
   scratch_.resize(static_cast<std::size_t>(omp_get_max_threads()));
 }
 
+// The grid spans the active particles' bounding box, not the whole domain:
+// its cost then follows the particle count, not the (mostly empty) domain.
+void NeighborLists::configure_grid(const ParticleSystem& p) {
+  const double cutoff = std::max({plan_.cutoff_ff, plan_.cutoff_fs, plan_.cutoff_sp}) + plan_.skin;
+  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+  const auto n = static_cast<std::int64_t>(p.size());
+#pragma omp parallel for schedule(static) reduction(min : lo[:3]) reduction(max : hi[:3])
+  for (std::int64_t i = 0; i < n; ++i) {
+    if (!p.active[i]) continue;
+    for (int d = 0; d < 3; ++d) {
+      lo[d] = std::min(lo[d], p.position[i][d]);
+      hi[d] = std::max(hi[d], p.position[i][d]);
+    }
+  }
+  Vec3 box_lo, box_hi;
+  for (int d = 0; d < 3; ++d) {
+    box_lo[d] = std::max(plan_.domain_lo[d], lo[d] - cutoff);
+    box_hi[d] = std::min(plan_.domain_hi[d], hi[d] + cutoff);
+    if (!(box_hi[d] > box_lo[d])) {  // no active particle: any small box will do
+      box_lo[d] = plan_.domain_lo[d];
+      box_hi[d] = plan_.domain_lo[d] + cutoff;
+    }
+  }
+  grid_.configure(box_lo, box_hi, cutoff);
+}
+
 void NeighborLists::build(const ParticleSystem& p) {
+  configure_grid(p);
   grid_.fill(p);
   auto sq = [&](double c) { return (c + plan_.skin) * (c + plan_.skin); };
   const IndexRange solids{p.shell.begin, p.upper_plate.end};

@@ -40,6 +40,7 @@ class NeighborLists {
     std::array<bool, 2> half{false, false};
   };
   void sweep(const ParticleSystem& p, const Sweep& s);
+  void configure_grid(const ParticleSystem& p);
 
   NeighborPlan plan_;
   CellGrid grid_;
