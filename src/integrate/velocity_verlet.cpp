@@ -1,28 +1,60 @@
 #include "integrate/velocity_verlet.hpp"
 
+#include <algorithm>
+
 namespace capsim {
+namespace {
 
-void half_kick(ParticleSystem& p, double half_dt) {
+// Shared body of closing_kick and scan_state; `kick` is 0 for a pure scan.
+KickScan kick_and_scan(ParticleSystem& p, double half_dt, bool kick, const std::vector<double>& stiffness,
+                       double speed_limit_sq) {
+  double v_sq = 0, a_sq = 0, omega_sq = 0, rho = 0;
+  std::int64_t bad = -1;
   const auto end = static_cast<std::int64_t>(p.shell.end);
-#pragma omp parallel for schedule(static)
-  for (std::int64_t i = p.fluid.begin; i < end; ++i)
-    if (p.active[i]) p.velocity[i] += (half_dt / p.mass[i]) * p.force[i];
+#pragma omp parallel for schedule(static) reduction(max : v_sq, a_sq, omega_sq, rho) reduction(min : bad)
+  for (std::int64_t i = p.fluid.begin; i < end; ++i) {
+    if (!p.active[i]) continue;
+    const double m = p.mass[i];
+    if (kick) p.velocity[i] += (half_dt / m) * p.force[i];
+    const double s = p.velocity[i].squaredNorm();
+    if (!(s <= speed_limit_sq) && (bad < 0 || i < bad)) bad = i;
+    v_sq = std::max(v_sq, s);
+    a_sq = std::max(a_sq, p.force[i].squaredNorm() / (m * m));
+    omega_sq = std::max(omega_sq, 2.0 * stiffness[i] / m);
+    if (p.kind[i] == Kind::Fluid) rho = std::max(rho, p.density[i]);
+  }
+  return {v_sq, a_sq, omega_sq, rho, bad};
 }
 
-void drift(ParticleSystem& p, double dt) {
+}  // namespace
+
+void opening_kick_drift(ParticleSystem& p, double half_dt, double dt, std::vector<Vec3>& v_est) {
   const auto end = static_cast<std::int64_t>(p.shell.end);
+  v_est.resize(p.size());
 #pragma omp parallel for schedule(static)
-  for (std::int64_t i = p.fluid.begin; i < end; ++i)
-    if (p.active[i]) p.position[i] += dt * p.velocity[i];
+  for (std::int64_t i = p.fluid.begin; i < end; ++i) {
+    const Vec3 dv = (half_dt / p.mass[i]) * p.force[i];
+    if (p.active[i]) {
+      p.velocity[i] += dv;
+      p.position[i] += dt * p.velocity[i];
+    }
+    v_est[i] = p.velocity[i] + dv;
+  }
 }
 
-void estimate_velocity(const ParticleSystem& p, double half_dt, double upper_plate_velocity, std::vector<Vec3>& out) {
-  const auto end = static_cast<std::int64_t>(p.shell.end);
-  out.resize(p.size());
-#pragma omp parallel for schedule(static)
-  for (std::int64_t i = p.fluid.begin; i < end; ++i) out[i] = p.velocity[i] + (half_dt / p.mass[i]) * p.force[i];
-  for (std::uint32_t i = p.lower_plate.begin; i < p.lower_plate.end; ++i) out[i] = Vec3::Zero();
-  for (std::uint32_t i = p.upper_plate.begin; i < p.upper_plate.end; ++i) out[i] = Vec3(0, 0, upper_plate_velocity);
+void plate_velocity_estimate(const ParticleSystem& p, double upper_plate_velocity, std::vector<Vec3>& v_est) {
+  for (std::uint32_t i = p.lower_plate.begin; i < p.lower_plate.end; ++i) v_est[i] = Vec3::Zero();
+  for (std::uint32_t i = p.upper_plate.begin; i < p.upper_plate.end; ++i) v_est[i] = Vec3(0, 0, upper_plate_velocity);
+}
+
+KickScan closing_kick(ParticleSystem& p, double half_dt, const std::vector<double>& stiffness,
+                      double speed_limit_sq) {
+  return kick_and_scan(p, half_dt, true, stiffness, speed_limit_sq);
+}
+
+KickScan scan_state(const ParticleSystem& p, const std::vector<double>& stiffness, double speed_limit_sq) {
+  // The pass with kick = false only reads p.
+  return kick_and_scan(const_cast<ParticleSystem&>(p), 0.0, false, stiffness, speed_limit_sq);
 }
 
 }  // namespace capsim

@@ -2,15 +2,37 @@
 // Velocity-Verlet (kick-drift-kick) for the free particles (fluid and shell);
 // plates are moved rigidly by plates/upper_plate.hpp.
 //   v += dt/2 F/m;  x += dt v;  [forces at new x];  v += dt/2 F/m
+// Each half of the step is one pass over the particles: the opening pass also
+// predicts v(t+dt) for the viscous terms, the closing pass also gathers what
+// the blow-up guard and the adaptive timestep need (fewer sweeps over memory
+// and fewer OpenMP regions per step).
+#include <cstdint>
+#include <vector>
+
 #include "particles/particle_system.hpp"
 
 namespace capsim {
 
-void half_kick(ParticleSystem& p, double half_dt);
-void drift(ParticleSystem& p, double dt);
-// Predicted v(t+dt) = v(t+dt/2) + dt/2 F(t)/m for the velocity-dependent terms
-// (the role of LAMMPS's vest); plates get the plate velocity.
-void estimate_velocity(const ParticleSystem& p, double half_dt, double upper_plate_velocity,
-                       std::vector<Vec3>& out);
+// v += dt/2 F/m; x += dt v; v_est = v + dt/2 F/m, the predicted v(t+dt) of the
+// velocity-dependent terms (the role of LAMMPS's vest). Plates are not touched.
+void opening_kick_drift(ParticleSystem& p, double half_dt, double dt, std::vector<Vec3>& v_est);
+
+// Velocity estimate of the plate particles: at rest (lower), plate velocity (upper).
+void plate_velocity_estimate(const ParticleSystem& p, double upper_plate_velocity, std::vector<Vec3>& v_est);
+
+// What the closing pass measures over the active free particles.
+struct KickScan {
+  double speed_sq_max = 0;         // m^2/s^2
+  double accel_sq_max = 0;         // m^2/s^4
+  double omega_sq_max = 0;         // 1/s^2, Gershgorin bound 2 S_i / m_i
+  double fluid_density_max = 0;    // kg/m^3
+  std::int64_t first_too_fast = -1;  // lowest index with speed^2 > limit (or NaN), -1 if none
+};
+
+// v += dt/2 F/m, then the scan above (stiffness: N/m per particle).
+KickScan closing_kick(ParticleSystem& p, double half_dt, const std::vector<double>& stiffness, double speed_limit_sq);
+
+// The same scan without a kick (state at rest, before the first step).
+KickScan scan_state(const ParticleSystem& p, const std::vector<double>& stiffness, double speed_limit_sq);
 
 }  // namespace capsim

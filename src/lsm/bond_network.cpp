@@ -37,14 +37,9 @@ std::size_t BondNetwork::break_overstretched(const std::vector<Vec3>& x, double 
 #pragma omp parallel for schedule(static) reduction(+ : newly)
   for (std::int64_t b = 0; b < n; ++b) {
     if (broken_step_[b] >= 0) continue;
-    const double r_sq = (x[i_[b]] - x[j_[b]]).squaredNorm();
-    if (r_sq > ratio_sq * r0_[b] * r0_[b]) {
-      broken_step_[b] = step;
-      broken_time_[b] = time;
-      ++newly;
-    }
+    if (break_if_overstretched(b, (x[i_[b]] - x[j_[b]]).squaredNorm(), ratio_sq, step, time)) ++newly;
   }
-  broken_count_ += newly;
+  count_new_breaks(newly);
   return newly;
 }
 

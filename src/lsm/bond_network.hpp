@@ -19,6 +19,16 @@ class BondNetwork {
   // Marks every intact bond longer than its threshold broken at `step`.
   // Returns the number that broke now.
   std::size_t break_overstretched(const std::vector<Vec3>& x, double break_ratio, std::int64_t step, double time);
+  // The same test for one bond of squared length r_sq (the fused force pass of
+  // lsm/bond_forces.hpp). Safe in parallel over distinct bonds; the caller adds
+  // the number that broke with count_new_breaks.
+  bool break_if_overstretched(std::size_t b, double r_sq, double break_ratio_sq, std::int64_t step, double time) {
+    if (!(r_sq > break_ratio_sq * r0_[b] * r0_[b])) return false;
+    broken_step_[b] = step;
+    broken_time_[b] = time;
+    return true;
+  }
+  void count_new_breaks(std::size_t n) { broken_count_ += n; }
 
   std::size_t size() const { return r0_.size(); }
   std::size_t broken_count() const { return broken_count_; }

@@ -124,11 +124,11 @@ void Simulation::step() {
   ParticleSystem& p = scene_.particles;
   const double t0 = omp_get_wtime();
   const double half = 0.5 * dt_;
-  half_kick(p, half);
+  opening_kick_drift(p, half, dt_, velocity_estimate_);
   plate_.kick(half, loads_.upper, time_);
-  drift(p, dt_);
   plate_.drift(time_, dt_);
   move_upper_plate_particles();
+  plate_velocity_estimate(p, plate_.velocity(), velocity_estimate_);
   time_ += dt_;
   ++step_;
   dt_min_used_ = step_ == 1 ? dt_ : std::min(dt_min_used_, dt_);
@@ -137,27 +137,30 @@ void Simulation::step() {
     compressing_ = true;
     contact_gap_ = shell_height(p) + 2.0 * config_.sigma();
   }
-  const std::size_t broke = scene_.bonds.break_overstretched(p.position, config_.shell.break_ratio, step_, time_);
+  times_.integrate += omp_get_wtime() - t0;
+
+  refresh_neighbors();
+  const BondBreakRule rule{config_.shell.break_ratio, step_, time_};
+  const std::size_t broke = compute_forces(kAllTerms, &rule);
   if (broke > 0 && first_break_step_ < 0) {
     first_break_step_ = step_;
     first_break_displacement_ = displacement();
   }
-  estimate_velocity(p, half, plate_.velocity(), velocity_estimate_);
-  times_.integrate += omp_get_wtime() - t0;
-
-  refresh_neighbors();
-  compute_forces();
 
   const double t1 = omp_get_wtime();
-  half_kick(p, half);
+  const double limit = config_.integrator.max_speed;
+  const KickScan scan = closing_kick(p, half, stiffness_, limit * limit);
   plate_.kick(half, loads_.upper, time_);
-  check_blow_up();
-  if (config_.integrator.mode == TimestepMode::Adaptive) dt_ = dt_control_.next(stability_limits(), dt_);
+  if (scan.first_too_fast >= 0) throw Error(diagnose(static_cast<std::uint32_t>(scan.first_too_fast)));
+  if (config_.integrator.mode == TimestepMode::Adaptive) dt_ = dt_control_.next(stability_limits(scan), dt_);
   times_.integrate += omp_get_wtime() - t1;
 }
 
-void Simulation::compute_forces(std::uint32_t terms) {
+void Simulation::compute_forces(std::uint32_t terms) { compute_forces(terms, nullptr); }
+
+std::size_t Simulation::compute_forces(std::uint32_t terms, const BondBreakRule* breaking) {
   ParticleSystem& p = scene_.particles;
+  std::size_t broke = 0;
   std::fill(p.force.begin(), p.force.end(), Vec3::Zero());
   std::fill(stiffness_.begin(), stiffness_.end(), 0.0);
   acc_.potential_energy = 0;
@@ -173,7 +176,8 @@ void Simulation::compute_forces(std::uint32_t terms) {
   lap(times_.density);
   if (sph_ && (terms & kTermSph)) sph_->add_fluid_forces(ctx, acc_);
   lap(times_.sph);
-  if (terms & kTermBonds) add_bond_forces(ctx, bond_, acc_);
+  if ((terms & kTermBonds) && breaking) broke = break_and_add_bond_forces(ctx, scene_.bonds, *breaking, bond_, acc_);
+  else if (terms & kTermBonds) add_bond_forces(ctx, bond_, acc_);
   lap(times_.bonds);
   if (coupling_ && (terms & kTermCoupling)) coupling_->add_forces(ctx, acc_);
   if (terms & kTermShellPlate) add_shell_plate_repulsion(ctx, repulsion_, acc_);
@@ -196,6 +200,7 @@ void Simulation::compute_forces(std::uint32_t terms) {
     }
     for (auto i = p.lower_plate.begin; i < p.lower_plate.end; ++i) loads_.lower += p.force[i].z();
   }
+  return broke;
 }
 
 double Simulation::potential_energy() {
@@ -223,45 +228,26 @@ double Simulation::displacement() const {
 }
 
 StabilityLimits Simulation::stability_limits() const {
+  const double limit = config_.integrator.max_speed;
+  return stability_limits(scan_state(scene_.particles, stiffness_, limit * limit));
+}
+
+StabilityLimits Simulation::stability_limits(const KickScan& scan) const {
   const ParticleSystem& p = scene_.particles;
-  double v_max = 0, a_max = 0, omega_sq = 0, rho_max = 0;
-  const auto end = static_cast<std::int64_t>(p.shell.end);
-#pragma omp parallel for schedule(static) reduction(max : v_max, a_max, omega_sq, rho_max)
-  for (std::int64_t i = p.fluid.begin; i < end; ++i) {
-    if (!p.active[i]) continue;
-    v_max = std::max(v_max, p.velocity[i].squaredNorm());
-    a_max = std::max(a_max, p.force[i].squaredNorm() / (p.mass[i] * p.mass[i]));
-    omega_sq = std::max(omega_sq, 2.0 * stiffness_[i] / p.mass[i]);
-    if (p.kind[i] == Kind::Fluid) rho_max = std::max(rho_max, p.density[i]);
-  }
+  double omega_sq = scan.omega_sq_max;
   if (plate_.force_driven()) omega_sq = std::max(omega_sq, 2.0 * loads_.upper_stiffness / config_.plates.mass);
   StabilityLimits l;
   const double length = p.fluid.size() ? config_.support_radius() : config_.lattice.spacing;
   if (p.fluid.size()) {
-    const double x = rho_max / config_.fluid.rest_density;
+    const double x = scan.fluid_density_max / config_.fluid.rest_density;
     const double c = config_.fluid.sound_speed * std::max(1.0, x * x * x);
-    l.acoustic = length / (c + std::sqrt(v_max));
+    l.acoustic = length / (c + std::sqrt(scan.speed_sq_max));
     const double nu = config_.alpha() * config_.support_radius() * config_.fluid.sound_speed / 8.0;
     if (nu > 0) l.viscous = length * length / (8.0 * nu);
   }
   if (omega_sq > 0) l.stiffness = 2.0 / std::sqrt(omega_sq);
-  if (a_max > 0) l.force = std::sqrt(length / std::sqrt(a_max));
+  if (scan.accel_sq_max > 0) l.force = std::sqrt(length / std::sqrt(scan.accel_sq_max));
   return l;
-}
-
-void Simulation::check_blow_up() {
-  const ParticleSystem& p = scene_.particles;
-  const double limit_sq = config_.integrator.max_speed * config_.integrator.max_speed;
-  std::int64_t bad = -1;
-  const auto end = static_cast<std::int64_t>(p.shell.end);
-#pragma omp parallel for schedule(static) reduction(min : bad)
-  for (std::int64_t i = p.fluid.begin; i < end; ++i) {
-    if (!p.active[i]) continue;
-    const double v_sq = p.velocity[i].squaredNorm();
-    if (!(v_sq <= limit_sq) && (bad < 0 || i < bad)) bad = i;
-  }
-  if (bad < 0) return;
-  throw Error(diagnose(static_cast<std::uint32_t>(bad)));
 }
 
 std::string Simulation::diagnose(std::uint32_t i) {

@@ -9,6 +9,8 @@
 #include "coupling/fluid_solid_coupling.hpp"
 #include "forces/force_accumulator.hpp"
 #include "integrate/timestep_control.hpp"
+#include "integrate/velocity_verlet.hpp"
+#include "lsm/bond_forces.hpp"
 #include "lsm/harmonic_bond.hpp"
 #include "neighbor/neighbor_lists.hpp"
 #include "plates/upper_plate.hpp"
@@ -69,7 +71,9 @@ class Simulation {
   void refresh_neighbors();
   void deactivate_escaped();
   void move_upper_plate_particles();
-  void check_blow_up();
+  // The forces; with `breaking`, overstretched bonds break in the same pass (returns how many).
+  std::size_t compute_forces(std::uint32_t terms, const BondBreakRule* breaking);
+  StabilityLimits stability_limits(const KickScan& scan) const;
   std::string diagnose(std::uint32_t i);
 
   SceneConfig config_;
