@@ -95,12 +95,12 @@ TEST(SphFluid, PressureForceIsMinusGradientOfInternalEnergy) {
   const double dl = 1e-6, h = 1.6 * dl;
   test::ManualSystem s = cluster(7, dl, 12, 0);
   s.finish(h);
-  SphFluid sph({h, 900.0, 5.0, 0.0, 0.01, 1e-15}, omp_get_max_threads(), s.p.size());
+  SphFluid sph({h, 900.0, 5.0, 0.0, 0.01, 1e-15}, omp_get_max_threads());
   ForceContext ctx{s.p, s.vest, s.lists, test::kNoBonds, 0, 0};
   s.zero();
   sph.compute_density(ctx);
   sph.add_fluid_forces(ctx, s.acc);
-  s.acc.reduce(s.p, s.stiffness);
+  s.acc.reduce(s.p);
   const std::vector<Vec3> force = s.p.force;
   Vec3 total = Vec3::Zero();
   for (const auto& f : force) total += f;
@@ -125,14 +125,14 @@ TEST(SphFluid, ViscosityConservesMomentumAndDamps) {
   std::normal_distribution<double> g(0.0, 0.1);
   s.finish(h);
   for (auto& v : s.vest) v = Vec3(g(rng), g(rng), g(rng));
-  SphFluid sph({h, 900.0, 1.0, 7.0, 0.01, 1e-15}, omp_get_max_threads(), s.p.size());
+  SphFluid sph({h, 900.0, 1.0, 7.0, 0.01, 1e-15}, omp_get_max_threads());
   ForceContext ctx{s.p, s.vest, s.lists, test::kNoBonds, 0, 0};
   s.zero();
   // Rest density everywhere: only viscosity acts.
   sph.compute_density(ctx);
   for (auto i = s.p.fluid.begin; i < s.p.fluid.end; ++i) s.p.pressure[i] = 0;
   sph.add_fluid_forces(ctx, s.acc);
-  s.acc.reduce(s.p, s.stiffness);
+  s.acc.reduce(s.p);
   Vec3 total = Vec3::Zero();
   double power = 0, scale = 0;
   for (std::size_t i = 0; i < s.p.size(); ++i) {
@@ -152,14 +152,14 @@ TEST(FluidSolidCoupling, NewtonsThirdLawAcrossTheInterface) {
   std::mt19937 rng(2);
   std::normal_distribution<double> g(0.0, 0.1);
   for (auto& v : s.vest) v = Vec3(g(rng), g(rng), g(rng));
-  SphFluid sph({h, 900.0, 5.0, 3.0, 0.01, 1e-15}, omp_get_max_threads(), s.p.size());
+  SphFluid sph({h, 900.0, 5.0, 3.0, 0.01, 1e-15}, omp_get_max_threads());
   const RepulsivePair rep(5e-15, 1.1 * dl, 12, 6);
   FluidSolidCoupling coupling(sph, rep, true);
   ForceContext ctx{s.p, s.vest, s.lists, test::kNoBonds, 0, 0};
   s.zero();
   sph.compute_density(ctx);
   coupling.add_forces(ctx, s.acc);
-  s.acc.reduce(s.p, s.stiffness);
+  s.acc.reduce(s.p);
   Vec3 total = Vec3::Zero();
   double scale = 0;
   for (const auto& f : s.p.force) {
@@ -184,7 +184,7 @@ TEST(ShellPlateRepulsion, ForceIsMinusEnergyGradient) {
     s.lists.build(s.p);
     ForceContext ctx{s.p, s.vest, s.lists, test::kNoBonds, 0, 0};
     add_shell_plate_repulsion(ctx, rep, s.acc);
-    s.acc.reduce(s.p, s.stiffness);
+    s.acc.reduce(s.p);
     return s.acc.potential_energy;
   };
   energy();

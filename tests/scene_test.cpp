@@ -68,3 +68,24 @@ TEST(Scene, AnalyticWallsBuildNoPlateParticlesOrPairs) {
   EXPECT_EQ(sim.particles().lower_plate.size() + sim.particles().upper_plate.size(), 0u);
   EXPECT_FALSE(sim.neighbors().shell_plate().enabled);
 }
+
+TEST(Scene, FluidBoxIsAFullCubeOfFluidBetweenThePlates) {
+  // 11 sites per edge: side = 10 dL; no shell, no bonds; plates at sigma from the faces.
+  const SceneConfig c = test::config_with(
+      {"scene.geometry=fluid_box", "lattice.spacing=1e-6", "fluid_box.side=1e-5", "plates.width=2e-5"});
+  const Scene s = build_scene(c);
+  EXPECT_EQ(s.particles.fluid.size(), 11u * 11u * 11u);
+  EXPECT_EQ(s.particles.shell.size(), 0u);
+  EXPECT_EQ(s.bonds.size(), 0u);
+  EXPECT_DOUBLE_EQ(s.plates.lower_z, -5e-6 - c.sigma());
+  EXPECT_DOUBLE_EQ(s.plates.upper_z, 5e-6 + c.sigma());
+  EXPECT_DOUBLE_EQ(s.capsule_height, 1e-5);
+  // The centre particle has a full lattice neighbourhood: it starts at rho0.
+  Simulation sim(c);
+  const auto centre = s.particles.fluid.begin + (11u * 11u * 11u) / 2;
+  EXPECT_NEAR(sim.particles().density[centre] / c.fluid.rest_density, 1.0, 1e-12);
+}
+
+TEST(Scene, FluidBoxWithoutFluidIsRejected) {
+  EXPECT_THROW(test::config_with({"scene.geometry=fluid_box", "fluid.enabled=false"}), Error);
+}

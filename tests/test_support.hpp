@@ -48,9 +48,9 @@ struct ManualSystem {
     plan.domain_hi = Vec3::Constant(box);
     lists.configure(plan, p);
     lists.build(p);
-    acc.resize(omp_get_max_threads(), p.size());
-    acc.track_stiffness = true;
     stiffness.assign(p.size(), 0.0);
+    acc.bind(omp_get_max_threads(), p, stiffness);
+    acc.track_stiffness = true;
     vest = p.velocity;
   }
   void zero() {

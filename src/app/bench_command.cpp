@@ -38,7 +38,9 @@ std::vector<BenchScene> builtin_scenes() {
   return {{"paper-capsule-filled", "", with({})},
           {"paper-capsule-empty", "", with({"fluid.enabled=false"})},
           {"paper-capsule-fixed-dt-1e-10", "", with({"integrator.timestep=fixed", "integrator.dt=1e-10"})},
-          {"capsule-10x-particles", "", with({"lattice.spacing=4.97e-7", "plates.width=4e-5"})}};
+          {"capsule-10x-particles", "", with({"lattice.spacing=4.97e-7", "plates.width=4e-5"})},
+          // 101^3 = 1,030,301 fluid particles between analytic walls, the plate moving in.
+          {"fluid-box-1e6", "", with({"scene.geometry=fluid_box", "fluid_box.side=1.07e-4", "plates.model=wall"})}};
 }
 
 struct Measurement {
@@ -47,6 +49,7 @@ struct Measurement {
   double seconds = 0;
   StageTimes stages;
   double broken = 0;
+  long neighbor_builds = 0;
 };
 
 Measurement measure(const BenchScene& s, long warmup, long steps) {
@@ -54,6 +57,7 @@ Measurement measure(const BenchScene& s, long warmup, long steps) {
   Simulation sim(c);
   for (long k = 0; k < warmup; ++k) sim.step();
   sim.times() = StageTimes{};
+  const long builds_before = sim.neighbors().builds();
   const auto t0 = std::chrono::steady_clock::now();
   for (long k = 0; k < steps; ++k) sim.step();
   Measurement m;
@@ -62,6 +66,7 @@ Measurement measure(const BenchScene& s, long warmup, long steps) {
   m.steps = steps;
   m.stages = sim.times();
   m.broken = double(sim.bonds().broken_count());
+  m.neighbor_builds = sim.neighbors().builds() - builds_before;
   return m;
 }
 
@@ -88,6 +93,7 @@ nlohmann::json summarize(const BenchScene& s, int threads, std::vector<Measureme
                       {"ms_per_step_min", 1e3 * runs.front().seconds / double(med.steps)},
                       {"ms_per_step_max", 1e3 * runs.back().seconds / double(med.steps)},
                       {"bonds_broken_in_window", med.broken},
+                      {"neighbor_builds_per_step", double(med.neighbor_builds) / double(med.steps)},
                       {"peak_rss_bytes", peak_rss_bytes()}};
   j["stage_ms_per_step"] = {{"neighbor", per_step(med.stages.neighbor)}, {"density", per_step(med.stages.density)},
                             {"sph", per_step(med.stages.sph)},           {"bonds", per_step(med.stages.bonds)},
@@ -99,12 +105,12 @@ nlohmann::json summarize(const BenchScene& s, int threads, std::vector<Measureme
 void print_text(const nlohmann::json& j) {
   const auto& st = j["stage_ms_per_step"];
   std::printf("%-30s T=%d  N=%7zu  %8.3f ms/step  %6.2f M particle-steps/s  %6.1f ns/particle-step"
-              "  [neigh %.3f dens %.3f sph %.3f bonds %.3f rep %.3f integ %.3f ms]\n",
+              "  [neigh %.3f dens %.3f sph %.3f bonds %.3f rep %.3f integ %.3f ms; %.3f builds/step]\n",
               j["scene"].get<std::string>().c_str(), j["threads"].get<int>(), j["particles"].get<std::size_t>(),
               j["ms_per_step"].get<double>(), 1e-6 * j["particle_steps_per_second"].get<double>(),
               j["ns_per_particle_step"].get<double>(), st["neighbor"].get<double>(), st["density"].get<double>(),
               st["sph"].get<double>(), st["bonds"].get<double>(), st["repulsion"].get<double>(),
-              st["integrate"].get<double>());
+              st["integrate"].get<double>(), j["neighbor_builds_per_step"].get<double>());
   std::fflush(stdout);
 }
 

@@ -24,6 +24,12 @@ double SceneConfig::alpha() const {
 namespace {
 
 void read_geometry(KeyReader& r, SceneConfig& c) {
+  c.geometry.kind = r.choice("scene.geometry", Geometry::Capsule,
+                             {{"capsule", Geometry::Capsule}, {"fluid_box", Geometry::FluidBox}},
+                             "capsule: the paper's liquid-filled shell; fluid_box: a cube of SPH fluid between the "
+                             "plates, no shell (the benchmark of the fluid alone).");
+  c.geometry.box_side = r.number("fluid_box.side", 20e-6, "m", Range::positive(),
+                                 "Edge of the fluid cube (scene.geometry = fluid_box); (side / dL + 1)^3 particles.");
   c.capsule.outer_diameter = r.number("capsule.outer_diameter", 31e-6, "m", Range::positive(),
                                       "Outer diameter of the shell (paper: 31 um).");
   c.capsule.inner_diameter = r.number("capsule.inner_diameter", 26e-6, "m", Range::positive(),
@@ -149,13 +155,16 @@ void check_consistency(const KeyReader& r, const SceneConfig& c) {
     r.inconsistent("repulsion.exponent_a", "repulsion.exponent_b", "exponent_a > exponent_b (Eq. 12 repulsive)");
   if (c.shell.spring_constant && c.shell.youngs_modulus)
     r.inconsistent("shell.spring_constant", "shell.youngs_modulus", "only one of the two");
-  if (c.plates.model == PlateModel::Particles && c.plates.width < c.capsule.outer_diameter)
-    r.inconsistent("plates.width", "capsule.outer_diameter", "plates at least as wide as the capsule");
+  const bool box = c.geometry.kind == Geometry::FluidBox;
+  if (c.plates.model == PlateModel::Particles && c.plates.width < c.body_extent())
+    r.inconsistent("plates.width", box ? "fluid_box.side" : "capsule.outer_diameter",
+                   "plates at least as wide as the capsule or box");
+  if (box && !c.fluid.enabled) r.inconsistent("scene.geometry", "fluid.enabled", "fluid.enabled = true for fluid_box");
   if (c.output.observable_interval > c.output.frame_interval)
     r.inconsistent("output.observable_interval", "output.frame_interval", "observable_interval <= frame_interval");
   if (c.integrator.mode == TimestepMode::Adaptive && c.integrator.dt_min >= c.integrator.dt_max)
     r.inconsistent("integrator.dt_min", "integrator.dt_max", "dt_min < dt_max");
-  if (c.run.domain_factor * c.capsule.outer_diameter < c.plates.width && c.plates.model == PlateModel::Particles)
+  if (c.run.domain_factor * c.body_extent() < c.plates.width && c.plates.model == PlateModel::Particles)
     r.inconsistent("run.domain_factor", "plates.width", "a domain (domain_factor x outer diameter) wider than the plates");
 }
 

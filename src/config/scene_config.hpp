@@ -17,6 +17,15 @@ struct CapsuleParams {
   double thickness() const { return 0.5 * (outer_diameter - inner_diameter); }  // m
 };
 
+// What the lattice is cut into: the paper's capsule, or a cube of fluid
+// between the plates (the SPH scaling benchmark; no shell).
+enum class Geometry { Capsule, FluidBox };
+
+struct GeometryParams {
+  Geometry kind = Geometry::Capsule;
+  double box_side = 20e-6;  // m, edge of the fluid cube (fluid_box)
+};
+
 struct LatticeParams {
   double spacing = 1.07e-6;  // m, dL: simple-cubic lattice of shell and fluid sites
 };
@@ -100,6 +109,7 @@ struct OutputParams {
 
 struct SceneConfig {
   std::string name;
+  GeometryParams geometry;
   CapsuleParams capsule;
   LatticeParams lattice;
   FluidParams fluid;
@@ -117,6 +127,10 @@ struct SceneConfig {
   double sigma() const { return repulsion.sigma_ratio * lattice.spacing; }          // m
   double kinematic_viscosity() const { return fluid.dynamic_viscosity / fluid.rest_density; }  // m^2/s
   double alpha() const;  // -, Eq. 5 unless set
+  // m, height of the body between the plates: the capsule's outer diameter or the box side.
+  double body_extent() const {
+    return geometry.kind == Geometry::FluidBox ? geometry.box_side : capsule.outer_diameter;
+  }
 };
 
 // Reads every key (so the reader also documents them) and validates.

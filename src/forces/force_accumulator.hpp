@@ -1,8 +1,10 @@
 #pragma once
 // Where every force term adds its contributions: per-thread force and
-// stiffness buffers, summed in thread order into the particle arrays.
+// stiffness buffers (thread 0's are the particle arrays themselves), summed in
+// thread order into the particle arrays.
 #include <omp.h>
 
+#include "common/ordered_sum.hpp"
 #include "common/thread_buffers.hpp"
 #include "particles/particle_system.hpp"
 
@@ -15,9 +17,10 @@ struct ForceAccumulator {
   bool track_energy = false;
   double potential_energy = 0;      // J, summed by terms when track_energy
 
-  void resize(int threads, std::size_t n) {
-    force.resize(threads, n, Vec3::Zero());
-    stiffness.resize(threads, n, 0.0);
+  // Binds the destinations: p.force (N) and `stiff` (N/m), one entry per particle.
+  void bind(int threads, ParticleSystem& p, std::vector<double>& stiff) {
+    force.bind(threads, p.force, Vec3::Zero());
+    stiffness.bind(threads, stiff, 0.0);
   }
   static int thread() { return omp_get_thread_num(); }
 
@@ -46,13 +49,15 @@ struct ForceAccumulator {
     return energy.total();
   }
 
-  // Adds the buffers into p.force and into `stiff` (both zeroed first by the caller).
-  void reduce(ParticleSystem& p, std::vector<double>& stiff) {
+  // Adds the other threads' buffers into the bound p.force and stiffness
+  // (which the caller zeroed before the terms ran).
+  void reduce(const ParticleSystem& p) {
+    if (force.threads() == 1) return;
     const std::size_t n = p.size();
 #pragma omp parallel
     {
-      force.reduce_into(p.force, 0, n);
-      if (track_stiffness) stiffness.reduce_into(stiff, 0, n);
+      force.reduce_into_target(0, n);
+      if (track_stiffness) stiffness.reduce_into_target(0, n);
     }
   }
 };

@@ -64,6 +64,15 @@ void NeighborLists::build(const ParticleSystem& p) {
     shell.lists[0] = &sp_;
     shell.candidates[0] = plates;
     shell.cutoff_sq[0] = sq(plan_.cutoff_sp);
+    // Only shell particles near a plate can have plate neighbours: the plates
+    // are flat, so the rest of the shell skips the cell sweep.
+    double lower_top = -1e300, upper_bottom = 1e300;
+    for (auto i = p.lower_plate.begin; i < p.lower_plate.end; ++i) lower_top = std::max(lower_top, p.position[i].z());
+    for (auto i = p.upper_plate.begin; i < p.upper_plate.end; ++i)
+      upper_bottom = std::min(upper_bottom, p.position[i].z());
+    const double reach = plan_.cutoff_sp + plan_.skin;
+    shell.no_candidates_z_lo = lower_top + reach;
+    shell.no_candidates_z_hi = upper_bottom - reach;
     sweep(p, shell);
   }
   reference_ = p.position;
@@ -100,22 +109,25 @@ void NeighborLists::sweep(const ParticleSystem& p, const Sweep& s) {
       const std::uint32_t i = owners.begin + static_cast<std::uint32_t>(k);
       if (!p.active[i]) continue;
       const Vec3 xi = p.position[i];
+      if (xi.z() > s.no_candidates_z_lo && xi.z() < s.no_candidates_z_hi) continue;
       const auto c = grid_.cell_of(xi);
+      // The three cells along x of each (y, z) row are contiguous in the grid.
+      const int x0 = std::max(0, c[0] - 1), x1 = std::min(dims[0] - 1, c[0] + 1);
       for (int z = std::max(0, c[2] - 1); z <= std::min(dims[2] - 1, c[2] + 1); ++z)
-        for (int y = std::max(0, c[1] - 1); y <= std::min(dims[1] - 1, c[1] + 1); ++y)
-          for (int x = std::max(0, c[0] - 1); x <= std::min(dims[0] - 1, c[0] + 1); ++x) {
-            const int cell = grid_.index(x, y, z);
-            for (std::uint32_t q = grid_.start(cell); q < grid_.start(cell + 1); ++q) {
-              const std::uint32_t j = grid_.particle(q);
-              for (int l = 0; l < 2; ++l) {
-                if (!s.lists[l] || !s.candidates[l].contains(j) || (s.half[l] && j <= i)) continue;
-                if ((p.position[j] - xi).squaredNorm() < s.cutoff_sq[l]) {
-                  local[l].push_back(j);
-                  ++s.lists[l]->offset[k + 1];
-                }
+        for (int y = std::max(0, c[1] - 1); y <= std::min(dims[1] - 1, c[1] + 1); ++y) {
+          const std::uint32_t q_end = grid_.start(grid_.index(x1, y, z) + 1);
+          for (std::uint32_t q = grid_.start(grid_.index(x0, y, z)); q < q_end; ++q) {
+            const std::uint32_t j = grid_.particle(q);
+            const double r_sq = (p.position[j] - xi).squaredNorm();
+            for (int l = 0; l < 2; ++l) {
+              if (!s.lists[l] || !s.candidates[l].contains(j) || (s.half[l] && j <= i)) continue;
+              if (r_sq < s.cutoff_sq[l]) {
+                local[l].push_back(j);
+                ++s.lists[l]->offset[k + 1];
               }
             }
           }
+        }
     }
   }
   for (int l = 0; l < 2; ++l) {

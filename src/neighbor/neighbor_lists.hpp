@@ -38,6 +38,8 @@ class NeighborLists {
     std::array<IndexRange, 2> candidates{};
     std::array<double, 2> cutoff_sq{0, 0};
     std::array<bool, 2> half{false, false};
+    // Owners with z strictly inside (z_lo, z_hi) have no candidate in range.
+    double no_candidates_z_lo = 0, no_candidates_z_hi = 0;
   };
   void sweep(const ParticleSystem& p, const Sweep& s);
   void configure_grid(const ParticleSystem& p);

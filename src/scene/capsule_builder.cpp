@@ -51,6 +51,14 @@ void cut_sites(const SceneConfig& c, std::vector<Site>& shell, std::vector<Site>
       }
 }
 
+// Sites of a fluid cube of edge `side` centred on the origin, x-major order.
+void cut_box_sites(const SceneConfig& c, std::vector<Site>& fluid) {
+  const int n = static_cast<int>(std::floor(0.5 * c.geometry.box_side / c.lattice.spacing + 1e-9));
+  for (int ix = -n; ix <= n; ++ix)
+    for (int iy = -n; iy <= n; ++iy)
+      for (int iz = -n; iz <= n; ++iz) fluid.push_back({ix, iy, iz});
+}
+
 void bond_shell(const SceneConfig& c, const std::vector<Site>& sites, std::uint32_t first, Scene& s) {
   std::unordered_map<std::int64_t, std::uint32_t> index;
   index.reserve(sites.size() * 2);
@@ -101,8 +109,10 @@ double lattice_kernel_sum(double spacing, double support) {
 Scene build_scene(const SceneConfig& c) {
   Scene s;
   std::vector<Site> shell, fluid;
-  cut_sites(c, shell, fluid);
-  if (shell.empty()) throw Error("scene: the lattice has no shell sites; reduce lattice.spacing");
+  const bool box = c.geometry.kind == Geometry::FluidBox;
+  if (box) cut_box_sites(c, fluid);
+  else cut_sites(c, shell, fluid);
+  if (!box && shell.empty()) throw Error("scene: the lattice has no shell sites; reduce lattice.spacing");
   const double dl = c.lattice.spacing;
   s.fluid_particle_mass = c.fluid.rest_density / lattice_kernel_sum(dl, c.support_radius());
 
@@ -111,6 +121,11 @@ Scene build_scene(const SceneConfig& c) {
     for (const auto& f : fluid) p.add(Kind::Fluid, dl * Vec3(f.ix, f.iy, f.iz), s.fluid_particle_mass);
   const auto first_shell = static_cast<std::uint32_t>(p.size());
   double z_min = 0, z_max = 0;
+  if (box)  // the box's faces take the place of the shell's poles
+    for (const auto& f : fluid) {
+      z_min = std::min(z_min, dl * f.iz);
+      z_max = std::max(z_max, dl * f.iz);
+    }
   for (const auto& q : shell) {
     p.add(Kind::Shell, dl * Vec3(q.ix, q.iy, q.iz), c.shell.particle_mass);
     z_min = std::min(z_min, dl * q.iz);
@@ -128,8 +143,8 @@ Scene build_scene(const SceneConfig& c) {
   bond_shell(c, shell, first_shell, s);
   s.bonds.finalize(p.shell);
 
-  s.capsule_height = c.capsule.outer_diameter;
-  s.domain_half_width = c.run.domain_factor * 0.5 * c.capsule.outer_diameter;
+  s.capsule_height = c.body_extent();
+  s.domain_half_width = c.run.domain_factor * 0.5 * c.body_extent();
   s.domain_z_lo = s.plates.lower_z - (c.plates.layers + 2) * dl;
   s.domain_z_hi = s.plates.upper_z + (c.plates.layers + 2) * dl;
   return s;

@@ -16,9 +16,11 @@
 namespace capsim {
 namespace {
 
-double shell_height(const ParticleSystem& p) {
+// Height of the body between the plates: shell and fluid (the fluid lies inside
+// the shell of a capsule, so this is the shell's height; a fluid box has no shell).
+double body_height(const ParticleSystem& p) {
   double lo = 1e300, hi = -1e300;
-  for (auto i = p.shell.begin; i < p.shell.end; ++i) {
+  for (auto i = p.fluid.begin; i < p.shell.end; ++i) {
     lo = std::min(lo, p.position[i].z());
     hi = std::max(hi, p.position[i].z());
   }
@@ -44,12 +46,12 @@ Simulation::Simulation(const SceneConfig& config)
   const int threads = omp_get_max_threads();
   if (threads > OrderedSum::kMaxThreads)
     throw Error("--threads " + std::to_string(threads) + ": at most " + std::to_string(OrderedSum::kMaxThreads));
-  acc_.resize(threads, p.size());
-  acc_.track_stiffness = config.integrator.mode == TimestepMode::Adaptive;
   stiffness_.assign(p.size(), 0.0);
+  acc_.bind(threads, p, stiffness_);
+  acc_.track_stiffness = config.integrator.mode == TimestepMode::Adaptive;
   velocity_estimate_.assign(p.size(), Vec3::Zero());
   if (p.fluid.size() > 0) {
-    sph_ = std::make_unique<SphFluid>(sph_params(config, scene_.fluid_particle_mass), threads, p.size());
+    sph_ = std::make_unique<SphFluid>(sph_params(config, scene_.fluid_particle_mass), threads);
     coupling_ = std::make_unique<FluidSolidCoupling>(*sph_, repulsion_, config.coupling.no_slip);
     for (auto i = p.fluid.begin; i < p.fluid.end; ++i) p.density[i] = config.fluid.rest_density;
   }
@@ -57,7 +59,7 @@ Simulation::Simulation(const SceneConfig& config)
   compression_start_ = config.settle.duration;
   if (compression_start_ <= 0) {
     compressing_ = true;
-    contact_gap_ = shell_height(p) + 2.0 * config.sigma();
+    contact_gap_ = body_height(p) + 2.0 * config.sigma();
   }
   neighbors_.configure(neighbor_plan(), p);
   neighbors_.build(p);
@@ -135,7 +137,7 @@ void Simulation::step() {
   dt_max_used_ = std::max(dt_max_used_, dt_);
   if (!compressing_ && time_ >= compression_start_) {
     compressing_ = true;
-    contact_gap_ = shell_height(p) + 2.0 * config_.sigma();
+    contact_gap_ = body_height(p) + 2.0 * config_.sigma();
   }
   times_.integrate += omp_get_wtime() - t0;
 
@@ -185,7 +187,7 @@ std::size_t Simulation::compute_forces(std::uint32_t terms, const BondBreakRule*
   const bool analytic = config_.plates.model == PlateModel::Wall;
   if (analytic && (terms & kTermWalls) && repulsion_.active())
     walls = add_wall_repulsion(ctx, wall_, config_.plates.layers, config_.lattice.spacing, acc_);
-  acc_.reduce(p, stiffness_);
+  acc_.reduce(p);
   lap(times_.repulsion);
 
   if (config_.settle.gravity > 0 && (terms & kTermGravity))

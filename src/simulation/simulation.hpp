@@ -32,6 +32,9 @@ struct PlateLoads {
 class Simulation {
  public:
   explicit Simulation(const SceneConfig& config);
+  // The force accumulator is bound to this object's arrays: not copyable or movable.
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
 
   void step();
   Observables observe() const;

@@ -2,13 +2,12 @@
 
 namespace capsim {
 
-SphFluid::SphFluid(const SphParams& params, int threads, std::size_t n)
+SphFluid::SphFluid(const SphParams& params, int threads)
     : params_(params),
       kernel_(params.support),
       eos_(params.rest_density, params.sound_speed),
-      visc_{params.alpha, params.support, params.viscosity_b} {
-  density_buffers_.resize(threads, n, 0.0);
-}
+      visc_{params.alpha, params.support, params.viscosity_b},
+      threads_(threads) {}
 
 void SphFluid::compute_density(const ForceContext& ctx) {
   ParticleSystem& p = ctx.particles;
@@ -17,8 +16,12 @@ void SphFluid::compute_density(const ForceContext& ctx) {
   const double h_sq = kernel_.support() * kernel_.support();
   const double m = params_.fluid_mass;
   const IndexRange fluid = p.fluid;
+  if (!density_buffers_.bound_to(p.density)) density_buffers_.bind(threads_, p.density, 0.0);
 #pragma omp parallel
   {
+#pragma omp for schedule(static)
+    for (std::int64_t k = 0; k < std::int64_t(fluid.size()); ++k)
+      if (p.active[fluid.begin + k]) p.density[fluid.begin + k] = 0.0;
     std::vector<double>& buf = density_buffers_.of(ForceAccumulator::thread());
 #pragma omp for schedule(static)
     for (std::int64_t k = 0; k < std::int64_t(fluid.size()); ++k) {
@@ -41,10 +44,7 @@ void SphFluid::compute_density(const ForceContext& ctx) {
         }
       buf[i] += rho_i;
     }
-#pragma omp for schedule(static)
-    for (std::int64_t k = 0; k < std::int64_t(fluid.size()); ++k)
-      if (p.active[fluid.begin + k]) p.density[fluid.begin + k] = 0.0;
-    density_buffers_.reduce_into(p.density, fluid.begin, fluid.end);
+    density_buffers_.reduce_into_target(fluid.begin, fluid.end);
 #pragma omp for schedule(static)
     for (std::int64_t k = 0; k < std::int64_t(fluid.size()); ++k) {
       const auto i = fluid.begin + k;

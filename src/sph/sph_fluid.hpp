@@ -26,7 +26,7 @@ struct SphParams {
 
 class SphFluid {
  public:
-  SphFluid(const SphParams& params, int threads, std::size_t n);
+  SphFluid(const SphParams& params, int threads);
 
   // Writes density and pressure of every active fluid particle.
   void compute_density(const ForceContext& ctx);
@@ -43,7 +43,8 @@ class SphFluid {
   LucyKernel kernel_;
   TaitEOS eos_;
   ArtificialViscosity visc_;
-  ThreadBuffers<double> density_buffers_;
+  int threads_;
+  ThreadBuffers<double> density_buffers_;  // thread 0's is p.density itself (bound at the first density pass)
 };
 
 }  // namespace capsim
