@@ -28,6 +28,12 @@ std::uint32_t ParticleSystem::add(Kind k, const Vec3& x, double m) {
   return i;
 }
 
+void ParticleSystem::reserve(std::size_t n) {
+  position.reserve(n);
+  mass.reserve(n);
+  kind.reserve(n);
+}
+
 void ParticleSystem::finish() {
   const std::size_t n = position.size();
   // Empty kinds sit at the end of the kinds before them, so ranges stay ordered.

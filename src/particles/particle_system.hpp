@@ -34,6 +34,7 @@ struct ParticleSystem {
   std::size_t size() const { return position.size(); }
   // Appends n particles of one kind; kinds must be added in enum order.
   std::uint32_t add(Kind k, const Vec3& x, double m);
+  void reserve(std::size_t n);  // room for n particles: no regrowth while adding
   void finish();  // sizes the derived arrays once all particles are added
 };
 

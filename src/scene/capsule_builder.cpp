@@ -117,6 +117,10 @@ Scene build_scene(const SceneConfig& c) {
   s.fluid_particle_mass = c.fluid.rest_density / lattice_kernel_sum(dl, c.support_radius());
 
   auto& p = s.particles;
+  const std::size_t plate_side = 2 * static_cast<std::size_t>(std::floor(0.5 * c.plates.width / dl)) + 1;
+  const std::size_t plate_sites =
+      c.plates.model == PlateModel::Particles ? 2 * c.plates.layers * plate_side * plate_side : 0;
+  p.reserve((c.fluid.enabled ? fluid.size() : 0) + shell.size() + plate_sites);
   if (c.fluid.enabled)
     for (const auto& f : fluid) p.add(Kind::Fluid, dl * Vec3(f.ix, f.iy, f.iz), s.fluid_particle_mass);
   const auto first_shell = static_cast<std::uint32_t>(p.size());
