@@ -1,0 +1,92 @@
+#!/usr/bin/python3
+"""Issue 3's validation targets: wall time of the validation run from first
+contact to past rupture (adaptive dt, paper resolution), and its force curve
+against the same run at the paper's dt = 1e-10 s and at a quarter of the
+plate speed.
+
+  scripts/validation_timing.py [--capsim build/capsim] [--threads 2] [--out DIR]
+                               [--compare fixed quarter] [--end 0.75]
+
+The plates start at contact distance, so the whole run is "from first
+contact"; --end sets run.end_displacement (past rupture at 70 %). Compared:
+the force at rupture (first row with > 1 % of the fluid released), the
+rupture displacement, the force at 30 % and 50 % displacement and the L2
+difference of the curves up to the earlier rupture, relative to the
+reference's force range there.
+"""
+import argparse
+import csv
+import json
+import os
+import subprocess
+import sys
+
+import numpy as np
+
+SCENE = os.path.join(os.path.dirname(__file__), "..", "paper", "scenes", "validation.ini")
+VARIANTS = {
+    "adaptive": [],
+    "fixed": ["integrator.timestep=fixed", "integrator.dt=1e-10"],
+    "quarter": ["plates.speed=0.025", "output.observable_interval=4e-6"],
+}
+
+
+def run(capsim, name, threads, out, end):
+    d = os.path.join(out, name)
+    sets = ["run.end_displacement=%g" % end, "output.frame_interval=1e-3"] + VARIANTS[name]
+    cmd = [capsim, "run", SCENE, "-o", d, "--threads", str(threads), "--quiet"]
+    for s in sets:
+        cmd += ["--set", s]
+    subprocess.run(cmd, check=True)
+    with open(os.path.join(d, "summary.json")) as f:
+        summary = json.load(f)
+    with open(os.path.join(d, "observables.csv")) as f:
+        rows = list(csv.DictReader(f))
+    disp = np.array([float(r["displacement_percent"]) for r in rows]) / 100
+    force = np.array([float(r["plate_force_N"]) for r in rows])
+    return summary, disp, force
+
+
+def at(disp, force, x):
+    return float(np.interp(x, disp, force))
+
+
+def compare(ref, other):
+    (s0, d0, f0), (s1, d1, f1) = ref, other
+    upto = min(s0["rupture_displacement"] or d0[-1], s1["rupture_displacement"] or d1[-1])
+    grid = np.linspace(0.0, upto, 400)
+    a, b = np.interp(grid, d0, f0), np.interp(grid, d1, f1)
+    span = a.max() - a.min()
+    return {
+        "rupture_force_rel": (s1["rupture_force_N"] - s0["rupture_force_N"]) / s0["rupture_force_N"],
+        "rupture_displacement_diff": s1["rupture_displacement"] - s0["rupture_displacement"],
+        "force_at_30_rel": at(d1, f1, 0.3) / at(d0, f0, 0.3) - 1,
+        "force_at_50_rel": at(d1, f1, 0.5) / at(d0, f0, 0.5) - 1,
+        "curve_l2_rel": float(np.sqrt(np.mean((a - b) ** 2)) / span),
+        "compared_up_to_displacement": upto,
+    }
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--capsim", default="build/capsim")
+    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--out", default="runs/validation-timing")
+    ap.add_argument("--end", type=float, default=0.75)
+    ap.add_argument("--compare", nargs="*", default=["fixed", "quarter"], choices=["fixed", "quarter"])
+    a = ap.parse_args()
+    results = {"adaptive": run(a.capsim, "adaptive", a.threads, a.out, a.end)}
+    for name in a.compare:
+        results[name] = run(a.capsim, name, a.threads, a.out, a.end)
+    for name, (s, _, _) in results.items():
+        print(f"{name:9s} steps {s['steps']:>9,d}  wall {s['wall_seconds']:8.1f} s  "
+              f"rupture at {s['rupture_displacement']} with {s['rupture_force_N']} N; "
+              f"{s['particle_steps_per_second'] / 1e6:.1f} M particle-steps/s", flush=True)
+    for name in a.compare:
+        c = compare(results["adaptive"], results[name])
+        print(f"adaptive vs {name}: " + ", ".join(f"{k} {v:+.4f}" for k, v in c.items()))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
