@@ -1,6 +1,7 @@
 #pragma once
 // What a run reports at each observable interval, in SI units.
 #include <cstdint>
+#include <limits>
 
 namespace capsim {
 
@@ -18,6 +19,8 @@ struct Observables {
   double max_density_deviation = 0;   // -, max |rho/rho0 - 1| of fluid inside the shell
   double kinetic_energy = 0;          // J, fluid and shell
   double max_speed = 0;               // m/s
+  // -, |mean unit exit direction| of the fluid released so far (release_exits.hpp); NaN before any
+  double release_resultant_length = std::numeric_limits<double>::quiet_NaN();
 };
 
 }  // namespace capsim

@@ -9,11 +9,13 @@
 #include <filesystem>
 #include <fstream>
 
+#include "analysis/release_exits.hpp"
 #include "analysis/run_summary.hpp"
 #include "app/progress.hpp"
 #include "app/stop_signal.hpp"
 #include "common/error.hpp"
 #include "io/csv_writer.hpp"
+#include "io/run_analysis_io.hpp"
 #include "io/run_file_writer.hpp"
 #include "io/xdmf_writer.hpp"
 
@@ -27,14 +29,16 @@ class RunOutputs {
  public:
   RunOutputs(const fs::path& dir, const Simulation& sim, const RunOptions& o)
       : dir_(dir), h5_(dir / "run.h5", sim, {o.scene, o.threads}), csv_((dir / "observables.csv").string()),
-        summary_(sim.bonds().size(), sim.particles().fluid.size() > 0),
+        summary_(sim.bonds().size(), sim.particles().fluid.size() > 0), exits_(sim.particles().size()),
         frame_interval_(sim.config().output.frame_interval),
         observable_interval_(sim.config().output.observable_interval) {}
 
   void observe(const Simulation& sim, Progress& progress) {
     if (sim.step_count() == last_observed_step_) return;
     last_observed_step_ = sim.step_count();
-    const Observables o = sim.observe();
+    Observables o = sim.observe();
+    exits_.update(sim.particles(), sim.config().lattice.spacing, o.step, o.time);
+    o.release_resultant_length = exits_.resultant_length();
     h5_.write_observables(o);
     csv_.write(o);
     summary_.record(o);
@@ -42,6 +46,7 @@ class RunOutputs {
   }
   void frame(const Simulation& sim) {
     h5_.write_frame(sim);
+    h5_.write_fluid_exits(exits_.exits());
     frame_times_.push_back(sim.time());
     write_xdmf((dir_ / "run.xdmf").string(), "run.h5", sim.particles().size(), frame_times_);
   }
@@ -59,7 +64,9 @@ class RunOutputs {
   }
   void finish(const Simulation& sim, const std::string& status, double wall, int threads) {
     h5_.set_status(status);
-    const auto j = summary_.to_json(sim, wall, threads, status);
+    h5_.write_fluid_exits(exits_.exits());
+    auto j = summary_.to_json(sim, wall, threads, status);
+    j.update(analyze_open_run_file(h5_.file_id()));  // fracture and release analysis from run.h5
     std::ofstream(dir_ / "summary.json") << j.dump(2) << "\n";
   }
   double last_frame_time() const { return frame_times_.empty() ? -1 : frame_times_.back(); }
@@ -69,6 +76,7 @@ class RunOutputs {
   RunFileWriter h5_;
   ObservablesCsv csv_;
   RunSummary summary_;
+  FluidExitTracker exits_;
   std::vector<double> frame_times_;
   double frame_interval_, observable_interval_;
   double next_observable_ = 0, next_frame_ = 0;

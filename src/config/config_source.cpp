@@ -51,7 +51,10 @@ ConfigSource ConfigSource::from_file(const std::string& path) {
   if (!file) throw Error(path + ": cannot open scene file");
   std::stringstream buffer;
   buffer << file.rdbuf();
-  const std::string text = buffer.str();
+  return from_text(buffer.str(), path);
+}
+
+ConfigSource ConfigSource::from_text(const std::string& text, const std::string& path) {
   const auto lines = key_lines(text);
 
   ConfigSource s;

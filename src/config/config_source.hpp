@@ -17,6 +17,8 @@ class ConfigSource {
  public:
   // Parses an INI file (sections become "section.key"). Throws capsim::Error.
   static ConfigSource from_file(const std::string& path);
+  // The same from INI text (e.g. a run file's resolved config); `path` names it in errors.
+  static ConfigSource from_text(const std::string& text, const std::string& path);
   // An empty source: every key takes its built-in default.
   static ConfigSource empty(const std::string& name = "built-in defaults");
 

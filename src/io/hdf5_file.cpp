@@ -227,3 +227,18 @@ void read_rows(hid_t dataset, hid_t type, hsize_t row, hsize_t count, void* out)
 void flush(hid_t file) { H5Fflush(file, H5F_SCOPE_GLOBAL); }
 
 }  // namespace capsim::h5
+
+namespace capsim::h5 {
+
+Handle open_file_readwrite(const std::string& path) {
+  const hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  if (id < 0) throw Error("HDF5: " + path + ": not a writable HDF5 run file");
+  return {id, H5Fclose};
+}
+
+void remove_if_exists(hid_t parent, const std::string& path) {
+  if (exists(parent, path) && H5Ldelete(parent, path.c_str(), H5P_DEFAULT) < 0)
+    throw Error("HDF5: cannot remove " + path);
+}
+
+}  // namespace capsim::h5

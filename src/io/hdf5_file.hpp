@@ -58,3 +58,10 @@ void read_rows(hid_t dataset, hid_t type, hsize_t row, hsize_t count, void* out)
 void flush(hid_t file);
 
 }  // namespace capsim::h5
+
+namespace capsim::h5 {
+// Opens an existing file for reading and writing (capsim analyze).
+Handle open_file_readwrite(const std::string& path);
+// Removes a link (group or dataset) if it exists; its space is not reclaimed.
+void remove_if_exists(hid_t parent, const std::string& path);
+}  // namespace capsim::h5

@@ -35,13 +35,13 @@ const ObservableSpec kObservableSpecs[] = {
     {"plate_force", "N"},          {"lower_plate_force", "N"},     {"plate_gap", "m"},
     {"displacement_percent", "%"}, {"broken_bonds", "1"},          {"mean_fluid_pressure", "Pa"},
     {"fluid_released_fraction", "1"}, {"max_density_deviation", "1"}, {"kinetic_energy", "J"},
-    {"max_speed", "m s-1"},        {"dt", "s"},
+    {"max_speed", "m s-1"},        {"dt", "s"},  {"release_resultant_length", "1"},
 };
 
 std::vector<double> observable_values(const Observables& o) {
   return {o.plate_force, o.lower_plate_force, o.plate_gap, 100.0 * o.displacement, double(o.broken_bonds),
           o.mean_fluid_pressure, o.fluid_released_fraction, o.max_density_deviation, o.kinetic_energy, o.max_speed,
-          o.dt};
+          o.dt, o.release_resultant_length};
 }
 
 void write_parameters(hid_t group, const Simulation& sim, const RunMetadata& meta) {
@@ -110,6 +110,7 @@ RunFileWriter::RunFileWriter(const std::string& path, const Simulation& sim, con
   break_time_ = h5::create_fixed(f, layout::kBondBreakTime, H5T_NATIVE_DOUBLE, {nb}, nullptr);
   h5::set_attribute(break_time_.id(), "unit", std::string("s"));
   write_bond_record(sim);
+  create_fluid_exits(f, n);
 
   h5::Handle obs = h5::create_group(f, layout::kObservables);
   for (const auto& spec : kObservableSpecs)
@@ -124,6 +125,23 @@ void RunFileWriter::write_bond_record(const Simulation& sim) {
   if (sim.bonds().size() == 0) return;
   h5::write_full(break_step_.id(), H5T_NATIVE_INT64, sim.bonds().broken_step().data());
   h5::write_full(break_time_.id(), H5T_NATIVE_DOUBLE, sim.bonds().broken_time().data());
+}
+
+void RunFileWriter::create_fluid_exits(hid_t f, hsize_t n) {
+  h5::Handle group = h5::create_group(f, layout::kFluidExit);
+  exit_step_ = h5::create_fixed(f, layout::kFluidExitStep, H5T_NATIVE_INT64, {n}, nullptr);
+  exit_time_ = h5::create_fixed(f, layout::kFluidExitTime, H5T_NATIVE_DOUBLE, {n}, nullptr);
+  exit_offset_ = h5::create_fixed(f, layout::kFluidExitOffset, H5T_NATIVE_DOUBLE, {n, 3}, nullptr);
+  h5::set_attribute(exit_time_.id(), "unit", std::string("s"));
+  h5::set_attribute(exit_offset_.id(), "unit", std::string("m"));
+  write_fluid_exits(FluidExitTracker(n).exits());
+}
+
+void RunFileWriter::write_fluid_exits(const FluidExits& e) {
+  if (e.step.empty()) return;
+  h5::write_full(exit_step_.id(), H5T_NATIVE_INT64, e.step.data());
+  h5::write_full(exit_time_.id(), H5T_NATIVE_DOUBLE, e.time.data());
+  h5::write_full(exit_offset_.id(), H5T_NATIVE_DOUBLE, e.offset.data());
 }
 
 void RunFileWriter::write_frame(const Simulation& sim) {

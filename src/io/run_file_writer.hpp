@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "analysis/observables.hpp"
+#include "analysis/release_exits.hpp"
 #include "io/hdf5_file.hpp"
 #include "simulation/simulation.hpp"
 
@@ -21,10 +22,13 @@ class RunFileWriter {
   RunFileWriter(const std::string& path, const Simulation& sim, const RunMetadata& meta);
   void write_frame(const Simulation& sim);
   void write_observables(const Observables& o);
+  // The fluid exit record (/fluid_exit), rewritten whole like the bond record.
+  void write_fluid_exits(const FluidExits& exits);
   // The run's end: status ("completed: ...", "interrupted: SIGINT", "failed: ...").
   void set_status(const std::string& status);
   void flush();
   long frames() const { return frames_; }
+  hid_t file_id() const { return file_.id(); }
 
   // An H5MD time-dependent element: group with step, time and value datasets.
   struct Element {
@@ -34,11 +38,13 @@ class RunFileWriter {
  private:
   Element& particle_element(const std::string& name);
   void write_bond_record(const Simulation& sim);
+  void create_fluid_exits(hid_t file, hsize_t n);
 
   h5::Handle file_;
   std::vector<std::pair<std::string, Element>> particle_elements_;
   std::vector<std::pair<std::string, Element>> observables_;
   h5::Handle break_step_, break_time_, parameters_;
+  h5::Handle exit_step_, exit_time_, exit_offset_;
   long frames_ = 0;
 };
 
