@@ -6,6 +6,8 @@
 #   make -C paper fig4                     one figure (runs only what it needs)
 #   make -C paper runs                     the eleven simulations only
 #   make -C paper claim-C4                 one claim of the report (its runs only)
+#   make -C paper release                  the liquid-release figure
+#   make -C paper analyze                  re-run the fracture/release analysis of the existing runs
 #   make -C paper CAPSIM=/abs/path/capsim  another binary (render needs one
 #                                          with the `render` subcommand)
 #
@@ -123,6 +125,19 @@ $(FIGDIR)/fig8.pdf $(FIGDIR)/fig8.png &: $(SCRIPTS)/fig8.py $(SCRIPTS)/fracture_
 	$(NEED_RENDER)
 	$(PY) $(SCRIPTS)/fig8.py $(ARGS) --capsim $(CAPSIM) --out $(FIGDIR)/fig8
 
+# The liquid release of the grid runs (fraction, direction, uniformity; D21-D23).
+.PHONY: release analyze
+all: release
+release: $(FIGDIR)/release.pdf
+$(FIGDIR)/release.pdf $(FIGDIR)/release.png &: $(SCRIPTS)/release.py $(COMMON) $(call summ,$(GRID))
+	$(PY) $(SCRIPTS)/release.py $(ARGS) --out $(FIGDIR)/release
+
+# Recomputes the fracture and release analysis of the existing runs in place
+# (capsim analyze, about 1 s a run): for runs made by a capsim without it.
+analyze: check-capsim
+	@for r in $(RUNS); do if [ -f $(RUNDIR)/$$r/run.h5 ]; then $(CAPSIM) analyze $(RUNDIR)/$$r || exit 1; \
+	  else echo "analyze: $(RUNDIR)/$$r: no run yet, skipped"; fi; done
+
 # -------------------------------------------------------------- tables
 table1: $(FIGDIR)/table1.md
 $(FIGDIR)/table1.md $(FIGDIR)/table1.tsv &: $(SCRIPTS)/table1.py $(COMMON) $(REFDATA) DEVIATIONS.md $(call summ,validation)
@@ -145,6 +160,7 @@ claim-C%: $(SCRIPTS)/claims.py $(COMMON) $(CLAIMDATA) $$(call summ,$$(shell $(PY
 	@$(PY) $(SCRIPTS)/claims.py $(ARGS) --only C$*
 
 REPORT_INPUTS := $(foreach f,$(FIGS),$(FIGDIR)/$(f).png) $(FIGDIR)/table1.md $(FIGDIR)/table2.md $(FIGDIR)/claims.tsv
+REPORT_INPUTS += $(FIGDIR)/release.png
 
 report: $(REPORT).md
 $(REPORT).md $(REPORT).html &: $(SCRIPTS)/report.py $(COMMON) $(CLAIMDATA) $(REPORT_INPUTS) $(ALLSUMM) DEVIATIONS.md

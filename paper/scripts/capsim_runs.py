@@ -4,7 +4,7 @@ reference data and the claim tolerances; save figures; call `capsim render`.
 Nothing here computes physics: every number comes from run.h5 /
 summary.json as capsim wrote them (docs/file-format.md), or from the data
 files in reference_data/. Frame selection and display ranges are the only
-choices made here, and they are documented in paper/DEVIATIONS.md (D13-D15).
+choices made here, and they are documented in paper/DEVIATIONS.md (D14, D15, D20-D23).
 """
 import configparser
 import json

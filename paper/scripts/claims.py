@@ -6,7 +6,8 @@ reference_data/claim_tolerances.tsv for the mode (full or quick).
 capsim's value comes from summary.json and the run.h5 observables as capsim
 wrote them; the only analysis here is reading off, interpolating, ordering,
 fitting a power law to the early force curve (C10) and counting cracks
-(fracture_mode.py). How each claim is measured: paper/DEVIATIONS.md D16.
+(the solver's crack count from summary.json, read by fracture_mode.py). How
+each claim is measured: paper/DEVIATIONS.md D16.
 
 Writes OUT.tsv and OUT.json (all claims), or with --only CN prints one
 claim; --runs-of CN prints the runs claim CN needs (for the Makefile).
@@ -33,8 +34,8 @@ NEEDS = {
     "C5": (cr.GRID_RUNS, "D5, D10"),
     "C6": (cr.GRID_RUNS, "D5, D10"),
     "C7": ([K(kb, r) for kb in (1.56, 14.0) for r in cr.GRID_RMAX], "D5, D10"),
-    "C8": ([K(14.0, r) for r in cr.GRID_RMAX], "D6, D10, D13"),
-    "C9": ([K(1.56, r) for r in cr.GRID_RMAX], "D6, D10, D13"),
+    "C8": ([K(14.0, r) for r in cr.GRID_RMAX], "D6, D10, D20, D23"),
+    "C9": ([K(1.56, r) for r in cr.GRID_RMAX], "D6, D10, D20, D23"),
     "C10": (["validation"], "D6, D7"),
     "C11": (["validation"], "D5"),
     "C12": (["validation", "empty-shell"], "D2, D5"),
@@ -103,9 +104,11 @@ def c_spread(runs):
 
 
 def c_cracks(runs, kb):
-    ms = [fm.fracture_mode(runs[K(kb, r)].h5path) for r in cr.GRID_RMAX]
-    txt = "; ".join("r_max %g: %s" % (r, m["mode"]) for r, m in zip(cr.GRID_RMAX, ms))
-    return txt, [m["cracks"] for m in ms], True, "crack = damage cluster of >= %d particles (D13)" % ms[0]["min_cluster"]
+    ms = [fm.fracture_mode(runs[K(kb, r)]) for r in cr.GRID_RMAX]
+    txt = "; ".join("r_max %g: %s (%d)" % (r, m["mode"], m["cracks"]) for r, m in zip(cr.GRID_RMAX, ms))
+    return txt, [m["cracks"] for m in ms], True, \
+        "the solver's crack count: crack = cluster of >= %d broken bonds (area t^2), counted where it opened (D20)" \
+        % ms[0]["min_crack_bonds"]
 
 
 def c_exponent(runs):

@@ -2,7 +2,8 @@
 """Fig. 8: top views of the nine shells of the parametric grid at the end of
 each run (`capsim render --view top`, shell coloured by broken-bond
 fraction), 3 x 3: columns kb, rows r_max (the paper's panel order a-i),
-each labelled with its fracture mode (scripts/fracture_mode.py)."""
+each labelled with the solver's fracture mode (summary.json, read by
+scripts/fracture_mode.py; DEVIATIONS.md D20)."""
 import os
 
 import capsim_runs as cr
@@ -22,12 +23,12 @@ def main():
             run = runs[cr.grid_name(kb, rmax)]
             png = cr.render(a.capsim, run, os.path.join(tmp, run.name + ".png"),
                             "last", "top", "bonds", size="700x700")
-            m = fm.fracture_mode(run.h5path)
+            m = fm.fracture_mode(run)
             ax = axs[i, j]
             ax.imshow(cr.imread(png))
             ax.set_axis_off()
-            ax.set_title("(%s) kb = %g N/m, r_max = %g r0\n%s; %d bonds broken; end at %.0f %% of H0"
-                         % ("abcdefghi"[k], kb, rmax, m["mode"], run.s("bonds_broken"),
+            ax.set_title("(%s) kb = %g N/m, r_max = %g r0\n%s (%d); %d bonds broken; end at %.0f %% of H0"
+                         % ("abcdefghi"[k], kb, rmax, m["mode_words"], m["cracks"], run.s("bonds_broken"),
                             100 * run.s("final_displacement")), fontsize=9)
             k += 1
     fig.suptitle("Shells at the end of each run, seen from the top (shell colour = fraction "

@@ -1,91 +1,70 @@
 #!/usr/bin/python3
-"""Fracture mode of a run: the paper stage's rule (paper/DEVIATIONS.md D13).
+"""Fracture mode of a run, as the solver classified it (paper/DEVIATIONS.md
+D20): summary.json keys `fracture_mode`, `crack_count`, `cracks` and
+`fracture_analysis`, written by `capsim run` at its end or by
+`capsim analyze RUNDIR` (src/analysis/fracture_analysis.hpp). Nothing is
+computed here; this module only reads those keys and words them.
 
-The solver does not classify fractures yet. This rule reads only
-/connectivity of run.h5 (the state at the last frame):
-
-1. Broken bonds are the rows of /connectivity/capsule_bonds whose
-   /connectivity/bond_break_step is >= 0.
-2. The shell particles that lost at least one bond are the nodes of a graph
-   whose edges are the broken bonds; its connected components are the
-   damage clusters (union-find).
-3. A cluster is a crack when it holds at least
-   N_min = ceil(CRACK_LENGTH_M / dL) particles (dL = the run's lattice
-   spacing: 10 at the paper resolution dL = 1.07 um, 7 at the QUICK 1.6 um),
-   so the threshold is a fixed crack size, not a fixed particle count.
-4. Mode: no broken bond -> "intact"; broken bonds but no crack ->
-   "scattered"; one crack -> "single crack"; n >= 2 cracks -> "multiple (n)".
+The rule (docs/file-format.md, /analysis): broken bonds that share a
+particle form a cluster; replayed in break order, a cluster becomes a crack
+when its fracture area (broken bonds x dL^2 / 5) reaches t^2 (t = shell
+thickness: 28 bonds at dL = 1.07 um, 13 at the QUICK 1.6 um) while it holds
+no crack, and cracks that meet later stay separate. Mode: "intact" (no
+crack), "single_crack", "multiple_cracks".
 
 Paper Sec. 3.3: high kb "a single wedge-shaped gash", low kb "break at
 various locations at the same time".
 
-Usage: fracture_mode.py RUN_DIR_OR_H5 [...]   (prints one line per run)
+Usage: fracture_mode.py RUN_DIR [...]   (prints one line per run)
 """
-import math
+import json
 import os
 import sys
 
-import h5py
-import numpy as np
-
-CRACK_LENGTH_M = 10.7e-6   # 10 particles at dL = 1.07 um
+MODE_WORDS = {"intact": "intact", "single_crack": "single crack", "multiple_cracks": "multiple cracks"}
 
 
-def min_cluster(dL):
-    return int(math.ceil(CRACK_LENGTH_M / dL - 1e-9))
+def _summary(run_or_dir):
+    if hasattr(run_or_dir, "summary"):
+        return run_or_dir.summary, run_or_dir.dir
+    d = run_or_dir if os.path.isdir(run_or_dir) else os.path.dirname(run_or_dir)
+    with open(os.path.join(d, "summary.json")) as f:
+        return json.load(f), d
 
 
-def _find(parent, i):
-    root = i
-    while parent[root] != root:
-        root = parent[root]
-    while parent[i] != root:
-        parent[i], i = root, parent[i]
-    return root
-
-
-def fracture_mode(h5path):
-    if os.path.isdir(h5path):
-        h5path = os.path.join(h5path, "run.h5")
-    with h5py.File(h5path, "r") as f:
-        bonds = f["/connectivity/capsule_bonds"][:]
-        step = f["/connectivity/bond_break_step"][:]
-        dL = float(f["/parameters/capsim"].attrs["lattice_spacing_m"])
-    broken = bonds[step >= 0]
-    nmin = min_cluster(dL)
-    parent = {}
-    for a, b in broken:
-        a, b = int(a), int(b)
-        parent.setdefault(a, a)
-        parent.setdefault(b, b)
-        ra, rb = _find(parent, a), _find(parent, b)
-        if ra != rb:
-            parent[ra] = rb
-    sizes = {}
-    for p in parent:
-        r = _find(parent, p)
-        sizes[r] = sizes.get(r, 0) + 1
-    clusters = sorted(sizes.values(), reverse=True)
-    cracks = [c for c in clusters if c >= nmin]
-    n = len(cracks)
-    if len(broken) == 0:
-        mode = "intact"
-    elif n == 0:
-        mode = "scattered"
-    elif n == 1:
-        mode = "single crack"
-    else:
-        mode = "multiple (%d)" % n
+def fracture_mode(run_or_dir):
+    """The solver's fracture analysis of a run (a capsim_runs.Run or a run directory)."""
+    s, d = _summary(run_or_dir)
+    if "fracture_mode" not in s:
+        print("error: %s/summary.json has no fracture_mode (written by a capsim without the fracture "
+              "analysis); run `capsim analyze %s` or `make -C paper analyze` (about 1 s a run)" % (d, d),
+              file=sys.stderr)
+        sys.exit(1)
+    fa = s["fracture_analysis"]
+    sens = {x["min_area_factor"]: x["crack_count"] for x in fa["sensitivity"]}
     return {
-        "broken_bonds": int(len(broken)),
-        "damaged_particles": int(len(parent)),
-        "clusters": len(clusters),
-        "largest_cluster": clusters[0] if clusters else 0,
-        "crack_sizes": cracks,
-        "cracks": n,
-        "min_cluster": nmin,
-        "mode": mode,
+        "mode": s["fracture_mode"],
+        "mode_words": MODE_WORDS.get(s["fracture_mode"], s["fracture_mode"]),
+        "cracks": int(s["crack_count"]),
+        "crack_list": s["cracks"],
+        "crack_sizes": [int(c["bonds"]) for c in s["cracks"]],
+        "broken_bonds": int(fa["broken_bonds"]),
+        "broken_bonds_in_cracks": int(fa["broken_bonds_in_cracks"]),
+        "regions_final": int(fa["crack_regions_final"]),
+        "min_crack_bonds": int(fa["min_crack_bonds"]),
+        "min_crack_area_m2": float(fa["min_crack_area_m2"]),
+        "sensitivity": sens,
     }
+
+
+def describe(m):
+    """One line: mode, counts, regions at the end, sensitivity."""
+    ks = sorted(m["sensitivity"])
+    sens = "%s x the minimum area: %s cracks" % (" / ".join("%g" % k for k in ks),
+                                                 " / ".join(str(m["sensitivity"][k]) for k in ks))
+    return ("%s (%d crack%s of >= %d bonds; %d damaged region%s at the end; at %s)"
+            % (m["mode_words"], m["cracks"], "" if m["cracks"] == 1 else "s", m["min_crack_bonds"],
+               m["regions_final"], "" if m["regions_final"] == 1 else "s", sens))
 
 
 def main(argv):
@@ -94,10 +73,8 @@ def main(argv):
         return 0 if argv else 2
     for p in argv:
         m = fracture_mode(p)
-        print("%s: %s; %d broken bonds, %d damaged particles in %d clusters, "
-              "cracks (>= %d particles): %s"
-              % (p, m["mode"], m["broken_bonds"], m["damaged_particles"],
-                 m["clusters"], m["min_cluster"], m["crack_sizes"]))
+        print("%s: %s; %d broken bonds, %d in cracks, crack sizes %s"
+              % (p, describe(m), m["broken_bonds"], m["broken_bonds_in_cracks"], m["crack_sizes"]))
     return 0
 
 

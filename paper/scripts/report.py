@@ -16,6 +16,7 @@ import re
 import subprocess
 
 import capsim_runs as cr
+import fracture_mode as fm
 
 
 def sh(cmd):
@@ -104,8 +105,38 @@ FIG_CAPTIONS = {
     "fig7": "Force-displacement of the 3 x 3 parametric grid, one panel per kb; circles: first broken bond; "
             "crosses: rupture; stars: the paper's stated points for kb = 4.7 N/m. Paper Fig. 7.",
     "fig8": "Top views of the nine shells at the end of each run, labelled by kb and r_max and by the "
-            "fracture mode of D13. Paper Fig. 8.",
+            "solver's fracture mode and crack count (D20). Paper Fig. 8.",
+    "release": "Liquid release of the nine grid runs (not a figure of the paper; its Sec. 4 describes the "
+               "release in words): released fraction and uniformity index 1 - R against displacement, the "
+               "final index per run, and the exit directions of the released fluid (equal-area bins). "
+               "Rules: D21-D23.",
 }
+
+ONE_SIDED_BELOW = 0.5  # uniformity index of a uniform hemisphere (D23)
+
+
+def fracture_release_section(runs):
+    """The solver's fracture modes and release uniformity of the grid against the paper's words (D23)."""
+    L = ["Paper (Sec. 3.3): high kb \"the fracture started at a single location and propagated from there, "
+         "forming a single wedge-shaped gash\"; low kb \"the capsule tended to break at various locations at "
+         "the same time\". Sec. 4: with one gash \"the release was not uniform and was concentrated at one "
+         "side of the capsule\"; with several \"the liquid was released from multiple points distributed "
+         "around the capsule\". Rule (D23): one gash = `single_crack`, several places = `multiple_cracks` "
+         "(the solver's `fracture_mode`, D20); released at one side = uniformity index 1 - R below 0.5 (a "
+         "uniform hemisphere), from multiple points around = 0.5 or more (D21).", "",
+         "| kb (N/m) | r_max (r0) | fracture mode (cracks) | paper | release uniformity (exits) | paper |",
+         "|---|---|---|---|---|---|"]
+    words = {1.56: ("several places", "multiple points around"), 14.0: ("single gash", "one side")}
+    for kb in cr.GRID_KB:
+        for rmax in cr.GRID_RMAX:
+            r = runs[cr.grid_name(kb, rmax)]
+            m = fm.fracture_mode(r)
+            u = r.s("release_uniformity_index")
+            rel = "none released" if u is None else "%.2f, %s (%d)" % (
+                u, "one side" if u < ONE_SIDED_BELOW else "spread", r.s("release_exits"))
+            w = words.get(kb, ("not stated", "not stated"))
+            L.append("| %g | %g | %s (%d) | %s | %s | %s |" % (kb, rmax, m["mode"], m["cracks"], w[0], rel, w[1]))
+    return L
 
 
 def runs_section(runs, mode, rundir):
@@ -218,13 +249,17 @@ def build_md(a, res, runs, pv):
     L.append("")
     L.append("## Figures")
     L.append("")
-    for fg in ("fig3", "fig4", "fig5", "fig6", "fig7", "fig8"):
-        L.append("### %s" % fg.replace("fig", "Figure "))
+    for fg in ("fig3", "fig4", "fig5", "fig6", "fig7", "fig8", "release"):
+        L.append("### %s" % (fg.replace("fig", "Figure ") if fg != "release" else "Liquid release (beyond the paper)"))
         L.append("")
         L.append("![%s](%s/%s.png)" % (fg, a.figdir, fg))
         L.append("")
         L.append("%s PDF: `paper/%s/%s.pdf`." % (FIG_CAPTIONS[fg], a.figdir, fg))
         L.append("")
+    L.append("## Fracture modes and liquid release against the paper")
+    L.append("")
+    L += fracture_release_section(runs)
+    L.append("")
     L.append("## Table 1: parameters")
     L.append("")
     L += read_md(os.path.join(a.figdir, "table1.md"))
