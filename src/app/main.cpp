@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "app/bench_command.hpp"
+#include "app/design_command.hpp"
 #include "app/run_command.hpp"
 #include "capsim/version.hpp"
 #include "common/error.hpp"
@@ -25,6 +26,7 @@ const char* kUsage =
     "commands:\n"
     "  run [SCENE] [--set k=v]... -o OUTDIR [--threads N] [--quiet]   compress a capsule\n"
     "  check [SCENE] [--set k=v]...       validate a scene and print its particle counts\n"
+    "  design [SCENE] --target-peak-force F [--free E,r_max] -o DIR   find shell parameters (capsim design --help)\n"
     "  render RUN.h5 [options] -o out.png     draw a frame (capsim render --help)\n"
     "  bench [--scene FILE] [--steps N] [--threads T...] [--json]   time steps (median of repeats)\n"
     "  export-lammps [SCENE] [--set k=v]... -o DIR   LAMMPS data file + input script of the scene\n"
@@ -95,6 +97,7 @@ int main(int argc, char** argv) {
     if (cmd == "run") return cmd_run(argc - 1, argv + 1);
     if (cmd == "check") return cmd_check(argc - 1, argv + 1);
     if (cmd == "bench") return bench_main(argc - 1, argv + 1);
+    if (cmd == "design") return design_main(argc - 1, argv + 1);
     if (cmd == "export-lammps") return cmd_export_lammps(argc - 1, argv + 1);
 #ifdef CAPSIM_WITH_RENDER
     if (cmd == "render") return render_main(argc - 1, argv + 1);

@@ -1,0 +1,167 @@
+// `capsim design` end to end on a coarse empty shell (seconds per run):
+// it must recover the Young's modulus of a forward run from that run's
+// breaking force, list every run it made, and reject bad input clearly.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+
+#include "design/response_fit.hpp"
+#include "design/run_response.hpp"
+
+namespace fs = std::filesystem;
+using namespace capsim::design;
+
+namespace {
+
+// Coarse (746 shell particles at dL = 2 um), empty, analytic walls, r_max =
+// 1.03 so it breaks at about 9 % of H0; fine observable rows so the sampled
+// peak is close to the true one. A run takes a few seconds on one core.
+const char* kScene =
+    "--set lattice.spacing=2.0e-6 --set fluid.enabled=false --set plates.model=wall "
+    "--set shell.break_ratio=1.03 --set run.end_displacement=0.12 --set output.observable_interval=1e-7 "
+    "--set output.frame_interval=1e-5";
+
+struct Result {
+  int exit_code;
+  std::string output;
+};
+
+Result run_capsim(const std::string& args) {
+  const std::string cmd = std::string(CAPSIM_BINARY) + " " + args + " 2>&1";
+  Result r{-1, ""};
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf;
+  while (std::fgets(buf.data(), buf.size(), p)) r.output += buf.data();
+  const int status = pclose(p);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+fs::path fresh(const std::string& name) {
+  const fs::path d = fs::path(testing::TempDir()) / ("design-" + name);
+  fs::remove_all(d);
+  return d;
+}
+
+nlohmann::json read_json(const fs::path& f) { return nlohmann::json::parse(std::ifstream(f)); }
+
+}  // namespace
+
+// Forward run at E0, then design with E free: E* must be within
+//   |log(E*/E0)| <= (tolerance + 2 * scatter) / s,
+// s = d log F / d log E and scatter = the largest deviation of a run from the
+// power law F ~ E^s, both fitted here over the forward run and every design
+// run. The design stops when F(E*) is within the tolerance of F(E0); each of
+// the two can stray from the power law by the scatter (the coarse shell
+// rings, so the sampled peak force is rough in E at the per-cent level).
+TEST(DesignCommand, RecoversTheYoungsModulusOfAForwardRun) {
+  const double E0 = 5.5e6, tolerance = 0.02;
+  const fs::path fwd = fresh("forward"), dir = fresh("recover");
+  char e0[32];
+  std::snprintf(e0, sizeof e0, "%.17g", E0);
+  const Result f = run_capsim(std::string("run ") + kScene + " --set shell.youngs_modulus=" + e0 + " --quiet -o " + fwd.string());
+  ASSERT_EQ(f.exit_code, 0) << f.output;
+  const RunResponse forward = read_run_response(fwd);
+  ASSERT_TRUE(forward.ruptured) << "the forward run must rupture for its breaking force to be a target";
+  const double F0 = *forward.breaking_force;
+
+  char target[32];
+  std::snprintf(target, sizeof target, "%.17g", F0);
+  const Result d = run_capsim(std::string("design ") + kScene + " --target-peak-force " + target +
+                          " --free E --bounds E=3e6:1e7 --jobs 2 --tolerance 0.02 --noise-runs 2 -o " + dir.string());
+  ASSERT_EQ(d.exit_code, 0) << d.output;
+  EXPECT_NE(d.output.find("design: converged"), std::string::npos) << d.output;
+  const nlohmann::json j = read_json(dir / "design.json");
+  const auto& res = j["result"];
+  ASSERT_EQ(res["status"], "converged");
+
+  // Every run directory is listed once, with the values its own files give.
+  const auto& runs = j["runs"];
+  int dirs = 0;
+  for (const auto& e : fs::directory_iterator(dir)) dirs += e.is_directory();
+  ASSERT_EQ(int(runs.size()), dirs);
+  std::vector<double> logE{std::log(E0)}, F{F0};
+  int noise_runs = 0;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const auto& r = runs[i];
+    EXPECT_EQ(r["index"], int(i) + 1);
+    ASSERT_TRUE(fs::exists(fs::path(r["dir"].get<std::string>()) / "summary.json")) << r.dump();
+    const RunResponse own = read_run_response(r["dir"].get<std::string>());
+    ASSERT_TRUE(own.ruptured) << r.dump();
+    EXPECT_DOUBLE_EQ(r["breaking_force_N"].get<double>(), *own.breaking_force);
+    EXPECT_GT(r["wall_seconds"].get<double>(), 0.0);
+    noise_runs += r["purpose"] == "noise";
+    logE.push_back(std::log(r["shell"]["youngs_modulus_Pa"].get<double>()));
+    F.push_back(*own.breaking_force);
+  }
+  EXPECT_EQ(noise_runs, 2);
+  std::ifstream csv(dir / "design.csv");
+  int lines = 0;
+  for (std::string line; std::getline(csv, line);) ++lines;
+  EXPECT_EQ(lines, int(runs.size()) + 1);
+
+  const PowerLawFit fit = fit_power_law(logE, F);
+  ASSERT_GT(fit.slope, 0.0) << "breaking force must rise with E";
+  const double E = res["parameters"]["E"].get<double>();
+  const double bound = (tolerance + 2 * fit.max_residual) / fit.slope;
+  std::printf("E0 = %.6g Pa, recovered %.6g Pa (%+.2f %%); s = %.3f, scatter %.2f %%, allowed |log E/E0| <= %.4f\n",
+              E0, E, 100 * (E / E0 - 1), fit.slope, 100 * fit.max_residual, bound);
+  EXPECT_LE(std::abs(std::log(E / E0)), bound);
+  EXPECT_LE(std::abs(res["relative_error"]["breaking_force_N"].get<double>()), tolerance);
+  // The breaking force rises with E over these runs (the search's assumption), beyond the noise.
+  EXPECT_TRUE(res["monotonicity"][0]["holds"].get<bool>()) << res["monotonicity"].dump();
+}
+
+// A target no E in the bounds reaches: an error after the bound runs, naming the range reached.
+TEST(DesignCommand, UnreachableTargetIsReportedAfterTheBracketSearch) {
+  const fs::path dir = fresh("unreachable");
+  const Result d = run_capsim(std::string("design ") + kScene +
+                          " --target-peak-force 1e-3 --free E --bounds E=3e6:1e7 --noise-runs 0 -o " + dir.string());
+  EXPECT_EQ(d.exit_code, 3) << d.output;
+  EXPECT_NE(d.output.find("breaking_force_N = 0.001 N is above every value the runs reached with E in [3e+06, 1e+07] Pa"),
+            std::string::npos)
+      << d.output;
+  EXPECT_NE(d.output.find("Widen --bounds"), std::string::npos) << d.output;
+  const nlohmann::json j = read_json(dir / "design.json");
+  EXPECT_EQ(j["result"]["status"], "unreachable");
+  EXPECT_EQ(j["runs"].size(), 2u);
+}
+
+TEST(DesignCommand, BadInputStopsBeforeAnyRun) {
+  const struct {
+    std::string args, message;
+  } cases[] = {
+      {"--target-peak-force 1e-5 --free G", "--free 'G': unknown parameter; expected one of E (Pa), kb (N/m), r_max (1)"},
+      {"--target-peak-force 1e-5 --free E --bounds E=8e6:2e6", "--bounds 'E=8e6:2e6': expected LO < HI"},
+      {"--target-peak-force 1e-5 --free E --bounds r_max=1.1:1.2", "'r_max' is not a free parameter"},
+      {"--target-peak-force 1e-5 --free r_max --bounds r_max=1:1.2", "r_max must be > 1"},
+      {"--target-peak-force -2", "expected a force > 0 [N]"},
+      {"--target-peak-force 1e-5 --target-displacement 1.5", "expected a fraction of H0 in (0, 1]"},
+      {"--target-peak-force 1e-5 --target-displacement 0.3 --free E", "2 target(s) need 2 free parameter(s)"},
+      {"--target-peak-force 1e-5 --free E --set shell.spring_constant=3",
+       "--set shell.spring_constant=3 contradicts --free E"},
+      {"--free E", "give a target"},
+      {"--target-peak-force 1e-5 --jobs 0", "--jobs 0: expected a whole number >= 1"},
+  };
+  for (const auto& c : cases) {
+    const fs::path dir = fresh("bad");
+    const Result d = run_capsim("design " + c.args + " -o " + dir.string());
+    EXPECT_EQ(d.exit_code, 2) << c.args << "\n" << d.output;
+    EXPECT_NE(d.output.find(c.message), std::string::npos) << c.args << "\n" << d.output;
+    EXPECT_FALSE(fs::exists(dir)) << c.args;
+  }
+  // A directory that already holds a design is not overwritten.
+  const fs::path dir = fresh("taken");
+  fs::create_directories(dir);
+  std::ofstream(dir / "design.json") << "{}";
+  const Result d = run_capsim("design --target-peak-force 1e-5 -o " + dir.string());
+  EXPECT_EQ(d.exit_code, 2);
+  EXPECT_NE(d.output.find("already holds a design"), std::string::npos) << d.output;
+}
