@@ -1,5 +1,6 @@
 #include "app/design_command.hpp"
 
+#include <Eigen/Dense>
 #include <boost/program_options.hpp>
 #include <cmath>
 #include <cstdio>
@@ -27,6 +28,9 @@ constexpr int kExitNotConverged = 1;
 constexpr int kExitUnreachable = 3;
 constexpr int kExitInterrupted = 130;  // 128 + SIGINT, as capsim run
 constexpr int kMaxExpansions = 3;      // default bounds may double their width this many times
+// Runs execute the design's own binary through this link, so a rebuild
+// during a design cannot mix two versions; design.json records the path.
+const char* kSelf = "/proc/self/exe";
 
 const char* kDesignUsage =
     "usage: capsim design [SCENE] --target-peak-force F [--target-displacement D] [--target KEY=VALUE]...\n"
@@ -110,7 +114,7 @@ DesignOptions parse_options(int argc, char** argv, bool& help) {
 std::vector<DesignTarget> targets_of(const DesignOptions& o) {
   std::vector<DesignTarget> t;
   if (o.target_force > 0) t.push_back({kBreakingForceKey, o.target_force, "N"});
-  if (o.target_displacement > 0) t.push_back({kRuptureDisplacementKey, o.target_displacement, "1 (fraction of H0)"});
+  if (o.target_displacement > 0) t.push_back({kRuptureDisplacementKey, o.target_displacement, "(fraction of H0)"});
   for (const std::string& kv : o.targets) {
     const auto eq = kv.find('=');
     if (eq == std::string::npos || eq == 0) throw Error("--target '" + kv + "': expected KEY=VALUE");
@@ -238,14 +242,20 @@ class DesignSession {
     std::vector<Command> commands;
     for (const RunRecord& r : batch) {
       fs::create_directories(r.dir);
-      commands.push_back({r.argv, fs::path(r.dir) / "capsim.log"});
+      commands.push_back({kSelf, r.argv, fs::path(r.dir) / "capsim.log"});
     }
     const auto exits = run_commands(commands, setup_.jobs, [] { return stop_signal_received() != 0; });
     for (std::size_t i = 0; i < batch.size(); ++i) {
       RunRecord& r = batch[i];
       r.exit = exits[i];
       if (r.exit.error.empty()) r.response = read_run_response(r.dir);
-      for (const DesignTarget& t : setup_.targets) r.outcomes.push_back(outcome_of(r.response, t.key));
+      try {
+        for (const DesignTarget& t : setup_.targets) r.outcomes.push_back(outcome_of(r.response, t.key));
+      } catch (const Error&) {  // e.g. a --target key summary.json does not have: keep the run on record
+        r.outcomes.resize(setup_.targets.size());
+        runs_.push_back(r);
+        throw;
+      }
       for (const std::string& k : setup_.report_keys) {
         const bool has = r.response.has_summary && r.response.summary.contains(k);
         r.report[k] = has ? r.response.summary.at(k) : nlohmann::json(nullptr);
@@ -402,7 +412,10 @@ class DesignSession {
         if (b.outcomes[t].is_value())
           result_.row_resolution[t] = row_resolution(b.response, setup_.targets[t].key) / b.outcomes[t].value;
     }
-    if (one_d()) assess_one_d();
+    if (one_d())
+      assess_one_d();
+    else
+      assess_two_d();
     for (std::size_t t = 0; t < nt; ++t) {
       const double limit = std::max(finite_or_zero(result_.noise[t]), finite_or_zero(result_.scatter[t]));
       if (limit > setup_.tolerance)
@@ -414,6 +427,25 @@ class DesignSession {
       if (!m.holds())
         result_.warnings.push_back("the response is not monotone in the free parameter over these runs (the "
                                    "bracket search assumes it is): the result may be one of several solutions");
+  }
+
+  // |dx_j| <= sum_i |(J^-1)_ji| (|error_i| + noise_i): how far the final point may be from the exact solution.
+  void assess_two_d() {
+    result_.parameter_uncertainty.assign(2, NAN);
+    if (result_.best < 0 || result_.sensitivity.size() != 2) return;
+    Eigen::Matrix2d jac;
+    for (int i = 0; i < 2; ++i)
+      for (int k = 0; k < 2; ++k) jac(i, k) = result_.sensitivity[i][k];
+    if (jac.determinant() == 0) return;
+    const Eigen::Matrix2d inv = jac.inverse();
+    for (int k = 0; k < 2; ++k) {
+      double u = 0;
+      for (int i = 0; i < 2; ++i) {
+        const double err = std::abs(relative_error(runs_[result_.best].outcomes[i], setup_.targets[i].value));
+        u += std::abs(inv(k, i)) * (err + (std::isfinite(result_.noise[i]) ? result_.noise[i] : 0.0));
+      }
+      result_.parameter_uncertainty[k] = u;
+    }
   }
 
   void assess_one_d() {

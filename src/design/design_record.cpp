@@ -153,6 +153,7 @@ json result_json(const DesignSetup& setup, const std::vector<RunRecord>& runs, c
 }  // namespace
 
 std::string RunRecord::state() const {
+  if (exit.error == "skipped") return "skipped (design interrupted)";
   if (!exit.error.empty()) return "failed: " + exit.error;
   if (!response.has_summary) return "failed: " + response.status;
   if (response.completed) return response.ruptured ? "ok" : "no rupture";
@@ -244,7 +245,8 @@ std::string result_text(const DesignSetup& setup, const std::vector<RunRecord>& 
   const RunRecord& b = runs[res.best];
   out << "final (run " << b.index << ", " << b.dir << "):";
   for (std::size_t k = 0; k < setup.free.size(); ++k)
-    out << " " << setup.free[k].name << " = " << fmt("%.6g", b.values[k]) << " " << setup.free[k].unit;
+    out << " " << setup.free[k].name << " = " << fmt("%.6g", b.values[k])
+        << (setup.free[k].unit == "1" ? "" : " " + setup.free[k].unit);
   out << fmt(" (E = %.6g Pa", b.youngs_modulus) << fmt(", kb = %.6g N/m", b.spring_constant)
       << fmt(", r_max = %.6g)\n", b.break_ratio);
   for (std::size_t t = 0; t < setup.targets.size(); ++t) {
@@ -267,7 +269,8 @@ std::string result_text(const DesignSetup& setup, const std::vector<RunRecord>& 
   for (std::size_t k = 0; k < res.parameter_uncertainty.size(); ++k)
     if (std::isfinite(res.parameter_uncertainty[k]))
       out << "  " << coordinate_name(setup.free[k]) << " known to +/- " << fmt("%.3g", res.parameter_uncertainty[k])
-          << " (error plus the larger of noise and scatter, over the sensitivity)\n";
+          << (setup.free.size() == 1 ? " (error plus the larger of noise and scatter, over the sensitivity)\n"
+                                     : " (errors plus noise through the inverse Jacobian)\n");
   for (std::size_t t = 0; t < res.monotonicity.size(); ++t) {
     const MonotonicityCheck& m = res.monotonicity[t];
     out << "  monotonicity of " << setup.targets[t].key << " over " << m.points << " runs: "

@@ -36,10 +36,10 @@ pid_t spawn(const Command& c, std::string& error) {
   for (const std::string& a : c.argv) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
   pid_t pid = -1;
-  const int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  const int rc = posix_spawn(&pid, c.program.c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   if (rc != 0) {
-    error = "cannot start " + c.argv[0] + ": " + std::strerror(rc);
+    error = "cannot start " + c.program + ": " + std::strerror(rc);
     return -1;
   }
   return pid;

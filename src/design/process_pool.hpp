@@ -12,7 +12,8 @@
 namespace capsim::design {
 
 struct Command {
-  std::vector<std::string> argv;  // argv[0]: the executable's path
+  std::string program;            // the file to execute
+  std::vector<std::string> argv;  // argv[0] as the program should see it
   std::filesystem::path log;      // stdout and stderr go here (its directory must exist)
 };
 
