@@ -3,6 +3,7 @@
 #include <unordered_map>
 
 #include "common/error.hpp"
+#include "scene/overlap_check.hpp"
 #include "scene/scene.hpp"
 #include "sph/lucy_kernel.hpp"
 
@@ -132,6 +133,7 @@ Scene build_scene(const SceneConfig& c) {
   s.domain_half_width = c.run.domain_factor * 0.5 * c.capsule.outer_diameter;
   s.domain_z_lo = s.plates.lower_z - (c.plates.layers + 2) * dl;
   s.domain_z_hi = s.plates.upper_z + (c.plates.layers + 2) * dl;
+  check_initial_separation(p, dl);
   return s;
 }
 
