@@ -23,6 +23,22 @@ class RunSummary {
   static constexpr double kRuptureFraction = 0.01;
   nlohmann::json to_json(const Simulation& sim, double wall_seconds, int threads, const std::string& status) const;
   double peak_force() const { return peak_force_; }
+  // The accumulators, for checkpoints: a restarted run goes on from them.
+  struct State {
+    double peak_force = 0, displacement_at_peak = 0, released = 0, rupture_displacement = -1, rupture_force = 0;
+    std::int64_t rows = 0;
+  };
+  State state() const {
+    return {peak_force_, displacement_at_peak_, released_, rupture_displacement_, rupture_force_, rows_};
+  }
+  void restore(const State& s) {
+    peak_force_ = s.peak_force;
+    displacement_at_peak_ = s.displacement_at_peak;
+    released_ = s.released;
+    rupture_displacement_ = s.rupture_displacement;
+    rupture_force_ = s.rupture_force;
+    rows_ = s.rows;
+  }
   double displacement_at_peak() const { return displacement_at_peak_; }
 
  private:

@@ -24,6 +24,7 @@ const char* kUsage =
     "usage: capsim <command> [options]\n"
     "commands:\n"
     "  run [SCENE] [--set k=v]... -o OUTDIR [--threads N] [--quiet]   compress a capsule\n"
+    "  run --restart OUTDIR [--threads N] [--quiet]   continue an interrupted run from its checkpoint\n"
     "  check [SCENE] [--set k=v]...       validate a scene and print its particle counts\n"
     "  render RUN.h5 [options] -o out.png     draw a frame (capsim render --help)\n"
     "  bench [--scene FILE] [--steps N] [--threads T...] [--json]   time steps (median of repeats)\n"
@@ -46,11 +47,17 @@ int cmd_run(int argc, char** argv) {
   po::options_description opts("run options");
   opts.add_options()("scene", po::value(&o.scene), "scene file (INI)")(
       "set", po::value(&o.overrides)->composing(), "override a key: section.key=value")(
-      "output,o", po::value(&o.output_dir)->required(), "output directory")(
-      "threads", po::value(&o.threads)->default_value(1), "OpenMP threads")("quiet,q", po::bool_switch(&o.quiet),
-                                                                            "no progress output");
-  parse(argc, argv, opts);
-  if (o.threads < 1) throw Error("--threads " + std::to_string(o.threads) + ": expected a whole number >= 1");
+      "output,o", po::value(&o.output_dir), "output directory")(
+      "restart", po::value(&o.restart_dir), "continue the run in this output directory from its checkpoint")(
+      "threads", po::value(&o.threads), "OpenMP threads")("quiet,q", po::bool_switch(&o.quiet), "no progress output")(
+      "crash-after-steps", po::value(&o.crash_after_steps), "tests only: exit abruptly after this step");
+  const po::variables_map vm = parse(argc, argv, opts);
+  if (vm.count("threads") && o.threads < 1)
+    throw Error("--threads " + std::to_string(o.threads) + ": expected a whole number >= 1");
+  if (o.restart_dir.empty() && !vm.count("output"))
+    throw po::error("the option '--output' is required (or --restart OUTDIR to continue a run)");
+  if (!o.restart_dir.empty() && vm.count("output"))
+    throw Error("--restart OUTDIR writes into OUTDIR: give no -o");
   return run_scene(o);
 }
 

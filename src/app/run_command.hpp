@@ -1,6 +1,8 @@
 #pragma once
 // `capsim run SCENE [--set k=v]... -o OUTDIR [--threads N]`: one compression
-// run from scene file to run.h5, run.xdmf, observables.csv and summary.json.
+// run from scene file to run.h5, run.xdmf, observables.csv, summary.json and
+// checkpoint.h5; `capsim run --restart OUTDIR` continues it from the checkpoint.
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -10,8 +12,10 @@ struct RunOptions {
   std::string scene;  // empty: built-in defaults (the validation scene)
   std::vector<std::string> overrides;
   std::string output_dir = "out";
-  int threads = 1;
+  int threads = 0;  // 0: 1 for a new run, the checkpoint's count for a restart
   bool quiet = false;
+  std::string restart_dir;             // --restart OUTDIR: continue that run from its checkpoint
+  std::int64_t crash_after_steps = -1;  // test hook: _exit() after this step, as kill -9 would
 };
 
 // Exit status: 0 completed, 1 the run failed (blow-up, I/O), 128 + signal if interrupted.

@@ -51,9 +51,11 @@ ConfigSource ConfigSource::from_file(const std::string& path) {
   if (!file) throw Error(path + ": cannot open scene file");
   std::stringstream buffer;
   buffer << file.rdbuf();
-  const std::string text = buffer.str();
-  const auto lines = key_lines(text);
+  return from_text(buffer.str(), path);
+}
 
+ConfigSource ConfigSource::from_text(const std::string& text, const std::string& path) {
+  const auto lines = key_lines(text);
   ConfigSource s;
   s.name_ = path;
   po::options_description none;

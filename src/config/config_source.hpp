@@ -17,6 +17,9 @@ class ConfigSource {
  public:
   // Parses an INI file (sections become "section.key"). Throws capsim::Error.
   static ConfigSource from_file(const std::string& path);
+  // The same from INI text; `name` stands for the file in origins (restart
+  // reads the configuration stored in run.h5).
+  static ConfigSource from_text(const std::string& text, const std::string& name);
   // An empty source: every key takes its built-in default.
   static ConfigSource empty(const std::string& name = "built-in defaults");
 

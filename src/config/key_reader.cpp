@@ -11,9 +11,15 @@
 namespace capsim {
 namespace {
 
+// The shortest of %.10g ... %.17g that reads back as the same double: the
+// resolved configuration in run.h5 must give a restarted run the very same
+// numbers.
 std::string format_number(double v) {
   char buf[64];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
+  for (int digits = 10; digits <= 17; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+    if (std::strtod(buf, nullptr) == v) break;
+  }
   return buf;
 }
 

@@ -123,6 +123,9 @@ void read_integrator(KeyReader& r, SceneConfig& c) {
                           "Verlet-list skin / dL; lists are rebuilt when a particle has moved half of it.");
   i.max_speed = r.number("integrator.max_speed", 100.0, "m/s", Range::positive(),
                          "Blow-up guard: a particle faster than this stops the run with a diagnostic.");
+  i.max_step_travel = r.number("integrator.max_step_travel", 0.5, "1 (ratio to lattice.spacing)", Range::positive(),
+                               "Blow-up guard: a particle that moves more than this x lattice.spacing in one step "
+                               "stops the run with a diagnostic (the step no longer resolves its motion).");
 }
 
 void read_run_output(KeyReader& r, SceneConfig& c) {
@@ -137,6 +140,10 @@ void read_run_output(KeyReader& r, SceneConfig& c) {
                                      "Simulated time between particle frames in run.h5.");
   c.output.observable_interval = r.number("output.observable_interval", 1e-6, "s", Range::positive(),
                                           "Simulated time between rows of observables.");
+  c.output.checkpoint_interval = r.optional_number(
+      "output.checkpoint_interval", "s", Range::non_negative(), "output.frame_interval (one per frame)",
+      "Simulated time between checkpoints (OUTDIR/checkpoint.h5, which `capsim run --restart OUTDIR` "
+      "continues from); 0: none.");
 }
 
 void check_consistency(const KeyReader& r, const SceneConfig& c) {

@@ -84,6 +84,7 @@ struct IntegratorParams {
   double dt_min = 1e-14;    // s, a step limit below this is reported as a blow-up
   double skin_ratio = 0.3;  // skin / dL of the Verlet lists
   double max_speed = 100.0; // m/s, any particle faster than this stops the run (blow-up guard)
+  double max_step_travel = 0.5;  // -, ratio to lattice.spacing: a particle moving more in one step stops the run
 };
 
 struct RunParams {
@@ -96,6 +97,8 @@ struct RunParams {
 struct OutputParams {
   double frame_interval = 2e-5;       // s, simulated time between particle frames
   double observable_interval = 1e-6;  // s, simulated time between observable rows
+  std::optional<double> checkpoint_interval;  // s, between checkpoints; unset: frame_interval; 0: none
+  double checkpoint_every() const { return checkpoint_interval ? *checkpoint_interval : frame_interval; }  // s
 };
 
 struct SceneConfig {

@@ -1,15 +1,55 @@
 #include "io/csv_writer.hpp"
 
+#include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+
 #include "common/error.hpp"
 
 namespace capsim {
 
-ObservablesCsv::ObservablesCsv(const std::string& path) : file_(std::fopen(path.c_str(), "w")) {
+namespace {
+
+const char* kHeader =
+    "step,time_s,dt_s,plate_gap_m,displacement_percent,plate_force_N,lower_plate_force_N,broken_bonds,"
+    "mean_fluid_pressure_Pa,fluid_released_fraction,max_density_deviation,kinetic_energy_J,max_speed_m_per_s";
+
+std::size_t count_fields(const std::string& line) { return 1 + std::count(line.begin(), line.end(), ','); }
+
+}  // namespace
+
+void truncate_observables_csv(const std::string& path, std::int64_t last_step) {
+  std::ifstream in(path);
+  if (!in) throw Error(path + ": cannot read (restart needs the run's observables.csv)");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (text.rfind(std::string(kHeader) + "\n", 0) != 0) throw Error(path + ": not a capsim observables.csv");
+  const std::size_t fields = count_fields(kHeader);
+  std::string kept = std::string(kHeader) + "\n";
+  std::size_t at = kept.size();
+  while (at < text.size()) {
+    const std::size_t nl = text.find('\n', at);
+    if (nl == std::string::npos) break;  // partial last line
+    const std::string line = text.substr(at, nl - at);
+    at = nl + 1;
+    char* end = nullptr;
+    const long long step = std::strtoll(line.c_str(), &end, 10);
+    if (count_fields(line) != fields || end == line.c_str() || *end != ',' || step > last_step) break;
+    kept += line + "\n";
+  }
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::trunc);
+    out << kept;
+    if (!out) throw Error(tmp + ": cannot write");
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw Error(path + ": cannot replace");
+}
+
+ObservablesCsv::ObservablesCsv(const std::string& path, bool append)
+    : file_(std::fopen(path.c_str(), append ? "a" : "w")) {
   if (!file_) throw Error(path + ": cannot write");
-  std::fprintf(file_,
-               "step,time_s,dt_s,plate_gap_m,displacement_percent,plate_force_N,lower_plate_force_N,broken_bonds,"
-               "mean_fluid_pressure_Pa,fluid_released_fraction,max_density_deviation,kinetic_energy_J,"
-               "max_speed_m_per_s\n");
+  if (!append) std::fprintf(file_, "%s\n", kHeader);
   std::fflush(file_);
 }
 

@@ -90,12 +90,15 @@ Handle create_series(hid_t parent, const std::string& name, hid_t type, const st
           H5Dclose};
 }
 
-void append_row(hid_t dataset, hid_t type, const void* data) {
+void append_row(hid_t dataset, hid_t type, const void* data) { append_rows(dataset, type, 1, data); }
+
+void append_rows(hid_t dataset, hid_t type, hsize_t rows, const void* data) {
+  if (rows == 0) return;
   std::vector<hsize_t> dims = shape(dataset);
   std::vector<hsize_t> start(dims.size(), 0), count = dims;
   start[0] = dims[0];
-  count[0] = 1;
-  dims[0] += 1;
+  count[0] = rows;
+  dims[0] += rows;
   check(H5Dset_extent(dataset, dims.data()), "cannot extend dataset", 0);
   Handle file_space(H5Dget_space(dataset), H5Sclose);
   H5Sselect_hyperslab(file_space.id(), H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr);

@@ -1,5 +1,7 @@
 #include "io/run_file_writer.hpp"
 
+#include <algorithm>
+
 #include "capsim/version.hpp"
 #include "common/error.hpp"
 #include "io/run_file_layout.hpp"
@@ -16,6 +18,7 @@ Element make_element(hid_t file, const std::string& path, hid_t type, const std:
   e.step = h5::create_series(e.group.id(), "step", H5T_NATIVE_INT64, {}, 256);
   e.time = h5::create_series(e.group.id(), "time", H5T_NATIVE_DOUBLE, {}, 256);
   e.value = h5::create_series(e.group.id(), "value", type, tail, tail.empty() ? 256 : 1);
+  e.type = type;
   h5::set_attribute(e.time.id(), "unit", std::string("s"));
   h5::set_attribute(e.value.id(), "unit", std::string(unit));
   return e;
@@ -25,6 +28,30 @@ void append_element(Element& e, std::int64_t step, double time, hid_t type, cons
   h5::append_row(e.step.id(), H5T_NATIVE_INT64, &step);
   h5::append_row(e.time.id(), H5T_NATIVE_DOUBLE, &time);
   h5::append_row(e.value.id(), type, data);
+}
+
+// Copies the leading rows of an element with step <= last_step; returns their times.
+std::vector<double> copy_element(hid_t old_file, const std::string& path, Element& e, std::int64_t last_step) {
+  h5::Handle step = h5::open_dataset(old_file, path + "/step");
+  h5::Handle time = h5::open_dataset(old_file, path + "/time");
+  h5::Handle value = h5::open_dataset(old_file, path + "/value");
+  const hsize_t rows = std::min(h5::shape(step.id())[0], std::min(h5::shape(time.id())[0], h5::shape(value.id())[0]));
+  std::vector<std::int64_t> steps(rows);
+  if (rows > 0) h5::read_rows(step.id(), H5T_NATIVE_INT64, 0, rows, steps.data());
+  hsize_t keep = 0;
+  while (keep < rows && steps[keep] <= last_step) ++keep;
+  std::vector<double> times(keep);
+  if (keep == 0) return times;
+  h5::read_rows(time.id(), H5T_NATIVE_DOUBLE, 0, keep, times.data());
+  const auto shape = h5::shape(value.id());
+  std::size_t row_bytes = H5Tget_size(e.type);
+  for (std::size_t d = 1; d < shape.size(); ++d) row_bytes *= shape[d];
+  std::vector<unsigned char> values(row_bytes * keep);
+  h5::read_rows(value.id(), e.type, 0, keep, values.data());
+  h5::append_rows(e.step.id(), H5T_NATIVE_INT64, keep, steps.data());
+  h5::append_rows(e.time.id(), H5T_NATIVE_DOUBLE, keep, times.data());
+  h5::append_rows(e.value.id(), e.type, keep, values.data());
+  return times;
 }
 
 struct ObservableSpec {
@@ -149,6 +176,33 @@ void RunFileWriter::write_observables(const Observables& o) {
   const std::vector<double> values = observable_values(o);
   for (std::size_t k = 0; k < observables_.size(); ++k)
     append_element(observables_[k].second, o.step, o.time, H5T_NATIVE_DOUBLE, &values[k]);
+}
+
+std::vector<double> RunFileWriter::copy_history(const std::string& old_path, std::int64_t last_step) {
+  h5::Handle old = h5::open_file_readonly(old_path);
+  std::vector<double> frame_times;
+  for (auto& [name, e] : particle_elements_) {
+    std::vector<double> times = copy_element(old.id(), name, e, last_step);
+    if (name == layout::kPosition) frame_times = std::move(times);
+  }
+  for (auto& [name, e] : observables_)
+    copy_element(old.id(), std::string(layout::kObservables) + "/" + name, e, last_step);
+  frames_ = static_cast<long>(frame_times.size());
+  flush();
+  return frame_times;
+}
+
+void RunFileWriter::note_restart(std::int64_t from_step, std::int64_t restarts) {
+  h5::set_attribute(parameters_.id(), "restarts", restarts);
+  h5::set_attribute(parameters_.id(), "last_restart_step", from_step);
+  flush();
+}
+
+void RunFileWriter::mark_last_good(std::int64_t step, double time) {
+  h5::set_attribute(parameters_.id(), "last_good_step", step);
+  h5::set_attribute(parameters_.id(), "last_good_time_s", time);
+  h5::set_attribute(parameters_.id(), "final_frame", std::string("last good state before the failure"));
+  flush();
 }
 
 void RunFileWriter::set_status(const std::string& status) {

@@ -23,12 +23,19 @@ class RunFileWriter {
   void write_observables(const Observables& o);
   // The run's end: status ("completed: ...", "interrupted: SIGINT", "failed: ...").
   void set_status(const std::string& status);
+  // Restart: copies the frames and observable rows up to `last_step` from the
+  // interrupted run's file (later ones are dropped); returns the frame times.
+  std::vector<double> copy_history(const std::string& old_path, std::int64_t last_step);
+  void note_restart(std::int64_t from_step, std::int64_t restarts);
+  // A failed run: the last frame is the last good state, not the failing one.
+  void mark_last_good(std::int64_t step, double time);
   void flush();
   long frames() const { return frames_; }
 
   // An H5MD time-dependent element: group with step, time and value datasets.
   struct Element {
     h5::Handle group, step, time, value;
+    hid_t type = -1;  // of value
   };
 
  private:

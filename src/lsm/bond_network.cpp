@@ -56,6 +56,14 @@ void BondNetwork::set_broken(std::size_t b, std::int64_t step, double time) {
   if (!was_intact && step < 0) --broken_count_;
 }
 
+void BondNetwork::restore_record(const std::vector<std::int64_t>& step, const std::vector<double>& time) {
+  if (step.size() != size() || time.size() != size()) throw Error("internal: bond record of the wrong size");
+  broken_step_ = step;
+  broken_time_ = time;
+  broken_count_ = 0;
+  for (std::int64_t s : broken_step_) broken_count_ += s >= 0;
+}
+
 std::vector<std::int32_t> BondNetwork::intact_per_particle(std::size_t n_particles) const {
   std::vector<std::int32_t> count(n_particles, 0);
   for (std::size_t b = 0; b < size(); ++b)

@@ -30,6 +30,8 @@ class BondNetwork {
   const std::vector<double>& broken_time() const { return broken_time_; }  // s, -1 intact
   // Sets a bond's break record (restart, bonds of particles that left, tests).
   void set_broken(std::size_t b, std::int64_t step, double time);
+  // Replaces the whole break record (restart); sizes must match the bonds.
+  void restore_record(const std::vector<std::int64_t>& step, const std::vector<double>& time);
 
   // Row of shell particle p: bond ids in [row_begin(p), row_end(p)).
   std::uint32_t row_begin(std::uint32_t p) const { return row_offset_[p - shell_.begin]; }

@@ -30,6 +30,9 @@ class NeighborLists {
   const PairList& fluid_solid() const { return fs_; }
   const PairList& shell_plate() const { return sp_; }
   long builds() const { return builds_; }
+  // Positions at the last build (checkpoints), and the build count of a restored run.
+  const std::vector<Vec3>& reference() const { return reference_; }
+  void set_builds(long builds) { builds_ = builds; }
 
  private:
   // Up to two lists sharing one owner range and one cell sweep.

@@ -22,6 +22,11 @@ class UpperPlate {
   // Half kick of the force-driven plate under its current load.
   void kick(double half_dt, double load, double t);
   bool force_driven() const { return params_.drive == PlateDrive::Force; }
+  // Puts the plate back where a checkpoint found it.
+  void restore(double z, double velocity) {
+    z_ = z;
+    v_ = velocity;
+  }
 
  private:
   PlateParams params_;

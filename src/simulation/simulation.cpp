@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "analysis/release.hpp"
 #include "common/error.hpp"
@@ -152,7 +153,7 @@ void Simulation::step() {
   half_kick(p, half);
   plate_.kick(half, loads_.upper, time_);
   check_blow_up();
-  if (config_.integrator.mode == TimestepMode::Adaptive) dt_ = dt_control_.next(stability_limits(), dt_);
+  if (config_.integrator.mode == TimestepMode::Adaptive) dt_ = next_adaptive_dt();
   times_.integrate += omp_get_wtime() - t1;
 }
 
@@ -251,29 +252,68 @@ StabilityLimits Simulation::stability_limits() const {
 
 void Simulation::check_blow_up() {
   const ParticleSystem& p = scene_.particles;
-  const double limit_sq = config_.integrator.max_speed * config_.integrator.max_speed;
-  std::int64_t bad = -1;
+  // A particle faster than max_speed, or one that crosses more than
+  // max_step_travel x dL in one step (the step no longer resolves its motion).
+  const double travel_speed = config_.integrator.max_step_travel * config_.lattice.spacing / dt_;
+  const double limit = std::min(config_.integrator.max_speed, travel_speed);
+  const double limit_sq = limit * limit;
+  // No flag is the largest index: an OpenMP min reduction starts each thread there.
+  constexpr std::int64_t kNone = std::numeric_limits<std::int64_t>::max();
+  std::int64_t bad = kNone;
   const auto end = static_cast<std::int64_t>(p.shell.end);
 #pragma omp parallel for schedule(static) reduction(min : bad)
   for (std::int64_t i = p.fluid.begin; i < end; ++i) {
     if (!p.active[i]) continue;
     const double v_sq = p.velocity[i].squaredNorm();
-    if (!(v_sq <= limit_sq) && (bad < 0 || i < bad)) bad = i;
+    if (!(v_sq <= limit_sq) && i < bad) bad = i;
   }
-  if (bad < 0) return;
-  throw Error(diagnose(static_cast<std::uint32_t>(bad)));
+  if (bad != kNone) {
+    const double v = p.velocity[bad].norm();
+    char cause[200];
+    if (!std::isfinite(v))
+      std::snprintf(cause, sizeof cause, "non-finite velocity (NaN or Inf)");
+    else if (v > config_.integrator.max_speed)
+      std::snprintf(cause, sizeof cause, "speed %.4g m/s above integrator.max_speed = %.4g m/s", v,
+                    config_.integrator.max_speed);
+    else
+      std::snprintf(cause, sizeof cause,
+                    "speed %.4g m/s moves it %.3g lattice spacings in one step of %.3g s "
+                    "(integrator.max_step_travel = %.3g)",
+                    v, v * dt_ / config_.lattice.spacing, dt_, config_.integrator.max_step_travel);
+    throw BlowUpError(diagnose(bad, cause));
+  }
+  if (!std::isfinite(plate_.z()) || !std::isfinite(plate_.velocity()))
+    throw BlowUpError(diagnose(-1, "non-finite upper plate position or velocity"));
 }
 
-std::string Simulation::diagnose(std::uint32_t i) {
+BlowUpReport Simulation::diagnose(std::int64_t i, const std::string& cause) {
   ParticleSystem& p = scene_.particles;
-  char head[512];
-  std::snprintf(head, sizeof head,
-                "blow-up at step %lld (t = %.6g s): %s particle %u at (%.4g, %.4g, %.4g) m has speed %.4g m/s "
-                "(integrator.max_speed = %.4g m/s); force on it by term:",
-                static_cast<long long>(step_), time_, kind_name(p.kind[i]), i, p.position[i].x(), p.position[i].y(),
-                p.position[i].z(), p.velocity[i].norm(), config_.integrator.max_speed);
+  BlowUpReport r;
+  r.step = step_;
+  r.time = time_;
+  r.particle = i;
+  r.cause = cause;
+  char head[320];
+  if (i < 0) {
+    r.kind = "upper plate";
+    r.position = Vec3(0, 0, plate_.z());
+    r.velocity = Vec3(0, 0, plate_.velocity());
+    r.term = "plate drive";
+    r.term_force = loads_.upper;
+    std::snprintf(head, sizeof head, "blow-up at step %lld (t = %.6g s): upper plate at z = %.4g m: %s; load on it %.3g N",
+                  static_cast<long long>(step_), time_, plate_.z(), cause.c_str(), loads_.upper);
+    r.message = head;
+    return r;
+  }
+  r.kind = kind_name(p.kind[i]);
+  r.position = p.position[i];
+  r.velocity = p.velocity[i];
+  std::snprintf(head, sizeof head, "blow-up at step %lld (t = %.6g s): %s particle %lld at (%.4g, %.4g, %.4g) m: %s; "
+                "force on it by term:", static_cast<long long>(step_), time_, r.kind.c_str(),
+                static_cast<long long>(i), p.position[i].x(), p.position[i].y(), p.position[i].z(), cause.c_str());
   std::string msg = head;
   const std::vector<Vec3> saved = p.force;
+  const PlateLoads saved_loads = loads_;
   double worst = -1;
   std::string worst_name = "none";
   for (ForceTerm term : {kTermSph, kTermCoupling, kTermBonds, kTermShellPlate, kTermWalls, kTermGravity}) {
@@ -288,7 +328,11 @@ std::string Simulation::diagnose(std::uint32_t i) {
     }
   }
   p.force = saved;
-  return msg + " largest: " + worst_name;
+  loads_ = saved_loads;
+  r.term = worst_name;
+  r.term_force = worst;
+  r.message = msg + " largest: " + worst_name;
+  return r;
 }
 
 std::string Simulation::stop_reason() const {

@@ -15,7 +15,9 @@
 #include "repulsion/repulsive_pair.hpp"
 #include "repulsion/repulsive_wall.hpp"
 #include "scene/scene.hpp"
+#include "simulation/blow_up.hpp"
 #include "simulation/force_terms.hpp"
+#include "simulation/simulation_state.hpp"
 #include "simulation/stage_times.hpp"
 #include "sph/sph_fluid.hpp"
 
@@ -64,13 +66,25 @@ class Simulation {
   double contact_gap() const { return contact_gap_; }
   StabilityLimits stability_limits() const;
 
+  // The whole dynamic state, and its exact restoration (checkpoint/restart,
+  // the blow-up guard's last good state); simulation_state.cpp.
+  void save_state(SimulationState& into) const;  // reuses into's memory
+  SimulationState save_state() const {
+    SimulationState s;
+    save_state(s);
+    return s;
+  }
+  void restore(const SimulationState& s);
+
  private:
   NeighborPlan neighbor_plan() const;
   void refresh_neighbors();
   void deactivate_escaped();
   void move_upper_plate_particles();
   void check_blow_up();
-  std::string diagnose(std::uint32_t i);
+  // The adaptive step; a collapse below dt_min is a blow-up naming its particle.
+  double next_adaptive_dt();
+  BlowUpReport diagnose(std::int64_t i, const std::string& cause);
 
   SceneConfig config_;
   Scene scene_;

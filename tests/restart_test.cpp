@@ -1,0 +1,167 @@
+// Checkpoint/restart: a run that dies (as under kill -9) and is continued
+// with `capsim run --restart` ends in the very same state, bit for bit, as
+// the run that was never interrupted (same thread count); and restart
+// refuses what it cannot continue.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "io/checkpoint.hpp"
+#include "io/hdf5_file.hpp"
+#include "io/run_file_layout.hpp"
+#include "simulation/simulation.hpp"
+#include "test_support.hpp"
+
+using namespace capsim;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::path(testing::TempDir()) / name;
+  fs::remove_all(d);
+  return d;
+}
+
+// Exit status of a capsim command line (stderr to `err`).
+int run_capsim(const std::string& args, const fs::path& err) {
+  const std::string cmd = std::string(CAPSIM_BINARY) + " " + args + " --quiet 2>" + err.string();
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// A coarse capsule crushed at 2 m/s with brittle bonds: bonds break, the
+// lists are rebuilt and the adaptive dt varies within the 1500 steps.
+const std::string kScene =
+    "--set lattice.spacing=1.6e-6 --set plates.speed=2 --set shell.break_ratio=1.03 --set run.max_steps=1500 "
+    "--set output.frame_interval=2e-7 --set output.observable_interval=5e-8 --threads 2";
+
+// Every value of a dataset, as raw bytes.
+std::vector<char> raw(const fs::path& file, const std::string& path) {
+  h5::Handle f = h5::open_file_readonly(file.string());
+  h5::Handle d = h5::open_dataset(f.id(), path);
+  h5::Handle type(H5Dget_type(d.id()), H5Tclose);
+  std::size_t bytes = H5Tget_size(type.id());
+  for (hsize_t n : h5::shape(d.id())) bytes *= n;
+  std::vector<char> out(bytes);
+  if (bytes) {
+    EXPECT_GE(H5Dread(d.id(), type.id(), H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), 0);
+  }
+  return out;
+}
+
+// The last row of a frame series, as raw bytes.
+std::vector<char> last_frame(const fs::path& file, const std::string& element) {
+  const std::vector<char> all = raw(file, element + "/value");
+  h5::Handle f = h5::open_file_readonly(file.string());
+  const auto shape = h5::shape(h5::open_dataset(f.id(), element + "/value").id());
+  const std::size_t row = all.size() / shape[0];
+  return {all.end() - static_cast<std::ptrdiff_t>(row), all.end()};
+}
+
+void expect_same_bits(const std::vector<char>& a, const std::vector<char>& b, const std::string& what) {
+  ASSERT_EQ(a.size(), b.size()) << what;
+  EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size()), 0) << what << " differs";
+}
+
+}  // namespace
+
+TEST(Restart, AfterACrashReachesTheUninterruptedStateBitForBit) {
+  const fs::path ref = fresh_dir("capsim_restart_ref"), cut = fresh_dir("capsim_restart_cut");
+  const fs::path err = fs::path(testing::TempDir()) / "capsim_restart.err";
+  ASSERT_EQ(run_capsim("run " + kScene + " -o " + ref.string(), err), 0) << slurp(err);
+  // Dies after step 1000 without closing anything; the last checkpoint is older.
+  ASSERT_EQ(run_capsim("run " + kScene + " -o " + cut.string() + " --crash-after-steps 1000", err), 137);
+  const Checkpoint ckpt = read_checkpoint(cut / kCheckpointFile);
+  EXPECT_GT(ckpt.state.step, 0);
+  EXPECT_LT(ckpt.state.step, 1000);
+  ASSERT_EQ(run_capsim("run --restart " + cut.string(), err), 0) << slurp(err);
+
+  const fs::path a = ref / "run.h5", b = cut / "run.h5";
+  for (const char* el : {layout::kPosition, layout::kVelocity, layout::kDensity, layout::kActive})
+    expect_same_bits(last_frame(a, el), last_frame(b, el), std::string("final ") + el);
+  expect_same_bits(raw(a, layout::kBondBreakStep), raw(b, layout::kBondBreakStep), "bond break steps");
+  expect_same_bits(raw(a, layout::kBondBreakTime), raw(b, layout::kBondBreakTime), "bond break times");
+  // The whole record, not only the end: frames and observable rows before
+  // the checkpoint are kept once, those after it are written again.
+  expect_same_bits(raw(a, std::string(layout::kPosition) + "/step"), raw(b, std::string(layout::kPosition) + "/step"),
+                   "frame steps");
+  expect_same_bits(raw(a, std::string(layout::kPosition) + "/value"),
+                   raw(b, std::string(layout::kPosition) + "/value"), "all frames");
+  expect_same_bits(raw(a, std::string(layout::kObservables) + "/plate_force/value"),
+                   raw(b, std::string(layout::kObservables) + "/plate_force/value"), "plate force rows");
+  EXPECT_EQ(slurp(ref / "observables.csv"), slurp(cut / "observables.csv"));
+
+  const auto ja = nlohmann::json::parse(slurp(ref / "summary.json"));
+  const auto jb = nlohmann::json::parse(slurp(cut / "summary.json"));
+  EXPECT_GT(ja["bonds_broken"].get<long>(), 0);  // not a trivial window
+  for (const char* key : {"status", "steps", "peak_force_N", "displacement_at_peak", "first_break_step",
+                          "bonds_broken", "fluid_released_fraction", "final_displacement", "dt_min_s", "dt_max_s",
+                          "neighbor_builds", "rupture_displacement"})
+    EXPECT_EQ(ja[key], jb[key]) << key;
+  EXPECT_EQ(ja["restarts"].get<int>(), 0);
+  EXPECT_EQ(jb["restarts"].get<int>(), 1);
+  h5::Handle f = h5::open_file_readonly(b.string());
+  h5::Handle params = h5::open_group(f.id(), layout::kParameters);
+  EXPECT_EQ(h5::read_int_attribute(params.id(), "last_restart_step"), ckpt.state.step);
+}
+
+TEST(Restart, SaveAndRestoreInMemoryContinueIdentically) {
+  // The same property without files: a second Simulation restored from the
+  // first one's state at step 400 steps in lockstep with it.
+  const SceneConfig c = test::config_with(test::coarse({"plates.speed=2", "shell.break_ratio=1.03"}));
+  Simulation a(c);
+  for (int k = 0; k < 400; ++k) a.step();
+  Simulation b(c);
+  b.restore(a.save_state());
+  for (int k = 0; k < 600; ++k) {
+    a.step();
+    b.step();
+  }
+  ASSERT_GT(a.bonds().broken_count(), 0u);
+  EXPECT_EQ(a.step_count(), b.step_count());
+  EXPECT_EQ(a.time(), b.time());
+  EXPECT_EQ(a.dt(), b.dt());
+  EXPECT_EQ(a.neighbors().builds(), b.neighbors().builds());
+  EXPECT_EQ(a.bonds().broken_step(), b.bonds().broken_step());
+  const auto& pa = a.particles();
+  const auto& pb = b.particles();
+  ASSERT_EQ(pa.size(), pb.size());
+  EXPECT_EQ(std::memcmp(pa.position.data(), pb.position.data(), pa.size() * sizeof(Vec3)), 0);
+  EXPECT_EQ(std::memcmp(pa.velocity.data(), pb.velocity.data(), pa.size() * sizeof(Vec3)), 0);
+}
+
+TEST(Restart, RefusesADirectoryWithoutACheckpoint) {
+  const fs::path dir = fresh_dir("capsim_restart_none");
+  const fs::path err = fs::path(testing::TempDir()) / "capsim_restart_none.err";
+  fs::create_directories(dir);
+  EXPECT_EQ(run_capsim("run --restart " + dir.string(), err), 2);
+  EXPECT_NE(slurp(err).find(dir.string() + ": no checkpoint.h5 to restart from"), std::string::npos) << slurp(err);
+  // A run made with checkpoints off has its files but still no checkpoint.
+  ASSERT_EQ(run_capsim("run --set lattice.spacing=1.6e-6 --set run.max_steps=5 --set output.checkpoint_interval=0 -o " +
+                       dir.string(), err), 0) << slurp(err);
+  EXPECT_TRUE(fs::exists(dir / "run.h5"));
+  EXPECT_EQ(run_capsim("run --restart " + dir.string(), err), 2);
+  EXPECT_NE(slurp(err).find("no checkpoint.h5 to restart from"), std::string::npos) << slurp(err);
+}
+
+TEST(Restart, RefusesACompletedRunAndSceneArguments) {
+  const fs::path dir = fresh_dir("capsim_restart_done");
+  const fs::path err = fs::path(testing::TempDir()) / "capsim_restart_done.err";
+  ASSERT_EQ(run_capsim("run --set lattice.spacing=1.6e-6 --set run.max_steps=5 -o " + dir.string(), err), 0);
+  EXPECT_EQ(run_capsim("run --restart " + dir.string(), err), 2);
+  EXPECT_NE(slurp(err).find("the run has completed: reached run.max_steps; there is nothing to restart"),
+            std::string::npos) << slurp(err);
+  EXPECT_EQ(run_capsim("run --restart " + dir.string() + " --set plates.speed=1", err), 2);
+  EXPECT_NE(slurp(err).find("give no scene file and no --set"), std::string::npos) << slurp(err);
+}
