@@ -25,6 +25,10 @@ endif()
 add_test(NAME xdmf_consistency COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/xdmf_consistency_test.py
                                        $<TARGET_FILE:capsim>)
 
+# A real kill -9 in the middle of a run, then capsim run --restart: bit-exact end state.
+add_test(NAME restart_kill COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/restart_kill_test.py
+                                   $<TARGET_FILE:capsim>)
+
 # The paper stage end to end at the reduced resolution (all figures, tables, report).
 add_test(NAME paper_quick COMMAND make -C ${PROJECT_SOURCE_DIR}/paper QUICK=1 CAPSIM=$<TARGET_FILE:capsim> -j2 all)
 set_tests_properties(paper_quick PROPERTIES TIMEOUT 1500)

@@ -1,5 +1,5 @@
 // Whole-system checks: rest state, energy conservation, determinism,
-// momentum balance, mass accounting when fluid leaves.
+// momentum balance (mass accounting when fluid leaves: hard_cases_test.cpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -84,32 +84,6 @@ TEST(Dynamics, InternalForcesBalanceThePlates) {
   Vec3 total = Vec3::Zero();
   for (const auto& f : sim.particles().force) total += f;
   EXPECT_LT(total.norm(), 1e-9 * sim.loads().upper);
-}
-
-TEST(Dynamics, FluidThatLeavesTheDomainIsCountedAsReleased) {
-  // A brittle shell crushed fast in a small domain: fluid escapes between the
-  // plates and leaves. No particle is lost from the books and each one that
-  // left counts as released.
-  Simulation sim(test::config_with(test::coarse({"plates.model=wall", "plates.speed=2", "shell.break_ratio=1.03",
-                                                 "run.domain_factor=1.3", "run.end_displacement=0.8"})));
-  const double mass0 = [&] {
-    double m = 0;
-    for (auto i = sim.particles().fluid.begin; i < sim.particles().fluid.end; ++i) m += sim.particles().mass[i];
-    return m;
-  }();
-  while (sim.stop_reason().empty()) sim.step();
-  const ParticleSystem& p = sim.particles();
-  std::size_t gone = 0;
-  double mass = 0;
-  for (auto i = p.fluid.begin; i < p.fluid.end; ++i) {
-    gone += !p.active[i];
-    mass += p.mass[i];
-  }
-  EXPECT_GT(gone, 0u);
-  EXPECT_EQ(mass, mass0);
-  const Observables o = sim.observe();
-  EXPECT_GE(o.fluid_released_fraction * double(p.fluid.size()), double(gone));
-  EXPECT_LE(o.fluid_released_fraction, 1.0);
 }
 
 TEST(Dynamics, BondDashpotDissipatesAndConservesMomentum) {

@@ -1,0 +1,86 @@
+#!/usr/bin/env python3
+"""A real kill -9: capsim is SIGKILLed mid-run, `capsim run --restart` continues
+it, and the end state equals an uninterrupted run's bit for bit (2 threads).
+
+usage: restart_kill_test.py CAPSIM_BINARY
+"""
+import os
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+import h5py
+import numpy as np
+
+SCENE = ["--set", "lattice.spacing=1.6e-6", "--set", "plates.speed=2", "--set", "shell.break_ratio=1.03",
+         "--set", "run.max_steps=1500", "--set", "output.frame_interval=2e-7",
+         "--set", "output.observable_interval=5e-8", "--threads", "2", "--quiet"]
+
+
+def checkpoint_step(path):
+    """Step of the checkpoint in path, or -1 while there is none (or it is being replaced)."""
+    try:
+        with h5py.File(path, "r") as f:
+            return int(f.attrs["step"])
+    except (OSError, KeyError):
+        return -1
+
+
+def kill_mid_run(capsim, out):
+    proc = subprocess.Popen([capsim, "run", *SCENE, "-o", out])
+    ckpt = os.path.join(out, "checkpoint.h5")
+    deadline = time.time() + 600
+    # Wait for a checkpoint a third of the way in, then kill at a moment of the OS's choosing.
+    while checkpoint_step(ckpt) < 500:
+        if proc.poll() is not None or time.time() > deadline:
+            sys.exit("FAIL: the run ended or stalled before its first checkpoint (exit %s)" % proc.returncode)
+        time.sleep(0.02)
+    time.sleep(0.1)
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    if proc.returncode != -signal.SIGKILL:
+        sys.exit("FAIL: the run finished (exit %d) before the kill; lengthen run.max_steps" % proc.returncode)
+    with h5py.File(os.path.join(out, "run.h5"), "r") as f:
+        status = f["/parameters/capsim"].attrs["status"]
+    status = status.decode() if isinstance(status, bytes) else status
+    if status != "running":
+        sys.exit("FAIL: status after the kill is %r, expected 'running'" % status)
+    return checkpoint_step(ckpt)
+
+
+def same_bits(a, b, what):
+    a, b = np.ascontiguousarray(a), np.ascontiguousarray(b)
+    if a.shape != b.shape or a.tobytes() != b.tobytes():
+        sys.exit("FAIL: %s differs after the restart (shapes %s, %s)" % (what, a.shape, b.shape))
+
+
+def main():
+    capsim = sys.argv[1]
+    with tempfile.TemporaryDirectory() as tmp:
+        ref, cut = os.path.join(tmp, "ref"), os.path.join(tmp, "cut")
+        subprocess.run([capsim, "run", *SCENE, "-o", ref], check=True)
+        step = kill_mid_run(capsim, cut)
+        subprocess.run([capsim, "run", "--restart", cut, "--quiet"], check=True)
+        with h5py.File(os.path.join(ref, "run.h5"), "r") as fa, h5py.File(os.path.join(cut, "run.h5"), "r") as fb:
+            for name in ["position", "velocity", "density", "active", "intact_bonds"]:
+                el = "/particles/capsule/%s/value" % name
+                same_bits(fa[el][-1], fb[el][-1], "final " + name)
+                same_bits(fa[el][:], fb[el][:], "every frame of " + name)
+            for name in ["bond_break_step", "bond_break_time"]:
+                same_bits(fa["/connectivity/" + name][:], fb["/connectivity/" + name][:], name)
+            for name in fa["/observables"]:
+                same_bits(fa["/observables/%s/value" % name][:], fb["/observables/%s/value" % name][:], name)
+            broken = int((fa["/connectivity/bond_break_step"][:] >= 0).sum())
+        with open(os.path.join(ref, "observables.csv")) as a, open(os.path.join(cut, "observables.csv")) as b:
+            if a.read() != b.read():
+                sys.exit("FAIL: observables.csv differs after the restart")
+        if broken == 0:
+            sys.exit("FAIL: no bond broke; the case is too easy to show anything")
+        print("PASS: killed with SIGKILL after checkpoint step %d; restart matches the uninterrupted run bit for bit "
+              "(%d bonds broken)" % (step, broken))
+
+
+if __name__ == "__main__":
+    main()
