@@ -4,9 +4,11 @@
 Each case must either complete with bounded energy and no NaN, or stop with a
 diagnostic naming particle, term and step; the overlap case must be refused
 before it starts. Bounded: the largest kinetic energy of the run is at most
-the work the upper plate did on the capsule (the only source of energy; every
-potential energy is >= 0 and starts at ~0), the work summed by the trapezoid
-rule over the observable rows. The CI versions are tests/hard_cases_test.cpp.
+W + PE(0), W the work the upper plate did on the capsule (the only source of
+energy; every potential energy is >= 0), summed by the trapezoid rule over the
+observable rows, and PE(0) the fluid's initial Tait internal energy (springs
+and repulsion start at zero energy). The CI versions are
+tests/hard_cases_test.cpp.
 
 usage: stability.py [--capsim build/capsim] [--out build/stability] [--jobs 2]
                     [--threads 1] [--quick] [--cases a,b,...]
@@ -61,6 +63,28 @@ def plate_work(f):
     return float(np.sum(-0.5 * (force[1:] + force[:-1]) * np.diff(gap)))
 
 
+def config_value(config, section, key):
+    current = None
+    for line in config.splitlines():
+        line = line.strip()
+        if line.startswith("["):
+            current = line.strip("[]")
+        elif current == section and line.split("=")[0].strip() == key:
+            return float(line.split("=", 1)[1])
+    raise KeyError(section + "." + key)
+
+
+def initial_internal_energy(f):
+    """sum m u(rho) over the fluid of frame 0, u = (B/rho0) [(x^6 - 1)/6 + 1/x - 1], x = rho/rho0 (J)."""
+    params = f["/parameters/capsim"].attrs
+    config = params["config"].decode() if isinstance(params["config"], bytes) else params["config"]
+    rho0, c0 = config_value(config, "fluid", "rest_density"), config_value(config, "fluid", "sound_speed")
+    fluid = f["/particles/capsule/species/value"][0] == 0
+    x = f["/particles/capsule/density/value"][0][fluid] / rho0
+    b = c0 * c0 * rho0 / 7.0
+    return float(params["fluid_particle_mass_kg"] * b / rho0 * np.sum((x ** 6 - 1) / 6 + 1 / x - 1))
+
+
 def classify(name, out, code, stderr, wall, accepted):
     row = {"case": name, "steps": "", "wall": "%.0f" % wall, "max_ke": "", "work": "", "diagnostic": ""}
     last_line = stderr.splitlines()[-1] if stderr else ""
@@ -74,23 +98,23 @@ def classify(name, out, code, stderr, wall, accepted):
         with h5py.File(os.path.join(out, "run.h5"), "r") as f:
             ke = f["/observables/kinetic_energy/value"][:]
             finite = all(np.all(np.isfinite(f["/observables/%s/value" % k][:])) for k in f["/observables"])
-            work = plate_work(f)
+            budget = plate_work(f) + initial_internal_energy(f)
         max_ke = float(np.max(ke)) if len(ke) else 0.0
-        row["max_ke"], row["work"] = "%.3g" % max_ke, "%.3g" % work
+        row["max_ke"], row["work"] = "%.3g" % max_ke, "%.3g" % budget
         if code == 1 and "failure" in summary:
             fail = summary["failure"]
             row["outcome"] = "stopped"
             row["steps"] = str(fail["step"])
             row["diagnostic"] = "%s particle %d, %s, step %d: %s" % (fail["kind"], fail["particle"], fail["term"],
                                                                      fail["step"], fail["cause"])
-        elif code == 0 and finite and math.isfinite(max_ke) and max_ke <= work:
+        elif code == 0 and finite and math.isfinite(max_ke) and max_ke <= budget:
             row["outcome"] = "completed"
             row["diagnostic"] = summary["status"].replace("completed: ", "") + \
                 ", released %.3g" % summary["fluid_released_fraction"]
         else:
             row["outcome"] = "UNBOUNDED" if code == 0 else "FAILED"
             row["diagnostic"] = ("NaN in observables" if not finite else
-                                 "max KE above the plate work" if code == 0 else summary["status"][:160])
+                                 "max KE above W + PE(0)" if code == 0 else summary["status"][:160])
     else:
         row["outcome"] = "CRASH"
         row["diagnostic"] = "exit %d: %s" % (code, last_line[:160])
@@ -99,7 +123,7 @@ def classify(name, out, code, stderr, wall, accepted):
 
 
 def table(rows):
-    head = "| case | outcome | steps | wall s | max KE J | plate work J | diagnostic |\n|---|---|---|---|---|---|---|\n"
+    head = "| case | outcome | steps | wall s | max KE J | W + PE(0) J | diagnostic |\n|---|---|---|---|---|---|---|\n"
     return head + "".join("| %s | %s%s | %s | %s | %s | %s | %s |\n" % (
         r["case"], r["outcome"], "" if r["ok"] else " (NOT ACCEPTED)", r["steps"], r["wall"], r["max_ke"], r["work"],
         r["diagnostic"].replace("|", "/")) for r in rows)
