@@ -56,7 +56,6 @@ ConfigSource ConfigSource::from_file(const std::string& path) {
 
 ConfigSource ConfigSource::from_text(const std::string& text, const std::string& path) {
   const auto lines = key_lines(text);
-
   ConfigSource s;
   s.name_ = path;
   po::options_description none;

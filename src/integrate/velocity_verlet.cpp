@@ -1,6 +1,7 @@
 #include "integrate/velocity_verlet.hpp"
 
 #include <algorithm>
+#include <limits>
 
 namespace capsim {
 namespace {
@@ -9,7 +10,9 @@ namespace {
 KickScan kick_and_scan(ParticleSystem& p, double half_dt, bool kick, const std::vector<double>& stiffness,
                        double speed_limit_sq) {
   double v_sq = 0, a_sq = 0, omega_sq = 0, rho = 0;
-  std::int64_t bad = -1;
+  // "None" is the largest index: an OpenMP min reduction starts each thread's copy there.
+  constexpr std::int64_t kNone = std::numeric_limits<std::int64_t>::max();
+  std::int64_t bad = kNone;
   const auto end = static_cast<std::int64_t>(p.shell.end);
 #pragma omp parallel for schedule(static) reduction(max : v_sq, a_sq, omega_sq, rho) reduction(min : bad)
   for (std::int64_t i = p.fluid.begin; i < end; ++i) {
@@ -17,13 +20,13 @@ KickScan kick_and_scan(ParticleSystem& p, double half_dt, bool kick, const std::
     const double m = p.mass[i];
     if (kick) p.velocity[i] += (half_dt / m) * p.force[i];
     const double s = p.velocity[i].squaredNorm();
-    if (!(s <= speed_limit_sq) && (bad < 0 || i < bad)) bad = i;
+    if (!(s <= speed_limit_sq) && i < bad) bad = i;
     v_sq = std::max(v_sq, s);
     a_sq = std::max(a_sq, p.force[i].squaredNorm() / (m * m));
     omega_sq = std::max(omega_sq, 2.0 * stiffness[i] / m);
     if (p.kind[i] == Kind::Fluid) rho = std::max(rho, p.density[i]);
   }
-  return {v_sq, a_sq, omega_sq, rho, bad};
+  return {v_sq, a_sq, omega_sq, rho, bad == kNone ? -1 : bad};
 }
 
 }  // namespace

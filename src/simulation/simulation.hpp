@@ -17,7 +17,9 @@
 #include "repulsion/repulsive_pair.hpp"
 #include "repulsion/repulsive_wall.hpp"
 #include "scene/scene.hpp"
+#include "simulation/blow_up.hpp"
 #include "simulation/force_terms.hpp"
+#include "simulation/simulation_state.hpp"
 #include "simulation/stage_times.hpp"
 #include "sph/sph_fluid.hpp"
 
@@ -69,6 +71,16 @@ class Simulation {
   double contact_gap() const { return contact_gap_; }
   StabilityLimits stability_limits() const;
 
+  // The whole dynamic state, and its exact restoration (checkpoint/restart,
+  // the blow-up guard's last good state); simulation_state.cpp.
+  void save_state(SimulationState& into) const;  // reuses into's memory
+  SimulationState save_state() const {
+    SimulationState s;
+    save_state(s);
+    return s;
+  }
+  void restore(const SimulationState& s);
+
  private:
   NeighborPlan neighbor_plan() const;
   void refresh_neighbors();
@@ -77,7 +89,13 @@ class Simulation {
   // The forces; with `breaking`, overstretched bonds break in the same pass (returns how many).
   std::size_t compute_forces(std::uint32_t terms, const BondBreakRule* breaking);
   StabilityLimits stability_limits(const KickScan& scan) const;
-  std::string diagnose(std::uint32_t i);
+  // Speed bound of the blow-up guard now: max_speed, or max_step_travel x dL per step if lower.
+  double guard_speed() const;
+  // Throws BlowUpError when the closing scan flagged a particle, or the plate is not finite.
+  void check_blow_up(const KickScan& scan);
+  // The adaptive step; a collapse below dt_min is a blow-up naming its particle.
+  double next_adaptive_dt(const KickScan& scan);
+  BlowUpReport diagnose(std::int64_t i, const std::string& cause);
 
   SceneConfig config_;
   Scene scene_;
