@@ -134,6 +134,23 @@ TEST(DesignCommand, UnreachableTargetIsReportedAfterTheBracketSearch) {
   EXPECT_EQ(j["runs"].size(), 2u);
 }
 
+// Runs too short to rupture (the shell breaks at about 9 % of H0): the design
+// stops after the bound runs and says that they held their load unbroken.
+TEST(DesignCommand, RunsThatNeverRuptureAreNamed) {
+  const fs::path dir = fresh("short");
+  const Result d = run_capsim(std::string("design ") + kScene +
+                              " --set run.end_displacement=0.03 --target-peak-force 1e-4 --free E --bounds E=3e6:1e7 "
+                              "--noise-runs 0 -o " + dir.string());
+  EXPECT_EQ(d.exit_code, 3) << d.output;
+  EXPECT_NE(d.output.find("the runs that decide the bracket gave no usable result"), std::string::npos) << d.output;
+  EXPECT_NE(d.output.find("run-1: no rupture (held "), std::string::npos) << d.output;
+  EXPECT_NE(d.output.find("lengthen the run (run.end_displacement)"), std::string::npos) << d.output;
+  const nlohmann::json j = read_json(dir / "design.json");
+  EXPECT_EQ(j["result"]["status"], "no_data");
+  ASSERT_EQ(j["runs"].size(), 2u);
+  EXPECT_EQ(j["runs"][0]["responses"]["breaking_force_N"]["kind"], "at_least");
+}
+
 TEST(DesignCommand, BadInputStopsBeforeAnyRun) {
   const struct {
     std::string args, message;
