@@ -156,3 +156,51 @@ clean:
 
 clean-runs:
 	rm -rf $(RUNDIR)
+
+# --------------------------------------------------------- convergence
+# Speed against error (issue 6; docs/convergence.md, DEVIATIONS.md D50-D54):
+# each numerical choice swept alone around the validation preset. Not part
+# of `all`.
+#   make -C paper QUICK=1 -j2 convergence      coarse capsule (dL = 1.6 um), ~15 min on 2 idle cores
+#   make -C paper -j2 convergence              paper resolution: days of CPU (dt = 1e-10 s, dL = 0.5 um)
+#   make -C paper -j2 convergence-points P="base preset-fast"   some points only
+#   make -C paper convergence-partial          figure and table from the points run so far
+CONV_POINTS := $(SCRIPTS)/convergence_points.py
+CONVDIR     := $(patsubst runs%,runs-convergence%,$(RUNDIR))
+CONV_NAMES  := $(shell $(PYTHON) -B $(CONV_POINTS) --mode $(MODE) --names)
+CONV_SUMM    = $(foreach p,$(1),$(CONVDIR)/$(p)/summary.json)
+CONV_OUT    := $(FIGDIR)/convergence
+CONV_ARGS    = --runs $(CONVDIR) --mode $(MODE) --out $(CONV_OUT) --capsim $(CAPSIM)
+
+.PHONY: convergence convergence-points convergence-partial clean-convergence
+.PRECIOUS: $(CONVDIR)/.sets/%
+
+convergence: $(CONV_OUT).png
+convergence-points: $(call CONV_SUMM,$(P))
+convergence-partial: check-capsim
+	$(PY) $(SCRIPTS)/convergence.py $(CONV_ARGS) --allow-missing
+
+$(CONVDIR)/.run-options: check-capsim FORCE
+	@mkdir -p $(CONVDIR)
+	@printf '%s\n' "binary: $$($(CAPSIM) --version)" \
+	  $(if $(filter 1,$(RERUN_ON_BINARY)),"sha256: $$(sha256sum < $(CAPSIM) | cut -d' ' -f1)") > $@.new
+	@if cmp -s $@.new $@; then rm -f $@.new; else mv -f $@.new $@; echo "run options changed: $@"; fi
+
+# The scene, the --set arguments and the scene's checksum of one point,
+# rewritten only when they change (so an edited preset file re-runs).
+$(CONVDIR)/.sets/%: FORCE
+	@mkdir -p $(@D)
+	@{ s=$$($(PY) $(CONV_POINTS) --mode $(MODE) --scene $*) && echo "$$s" && \
+	  $(PY) $(CONV_POINTS) --mode $(MODE) --sets $* && sha256sum "$$s"; } > $@.new
+	@if cmp -s $@.new $@; then rm -f $@.new; else mv -f $@.new $@; fi
+
+$(CONVDIR)/%/summary.json: $(CONVDIR)/.sets/% $(CONVDIR)/.run-options
+	@echo "convergence point $* ($(MODE)) ..."
+	$(PY) $(SCRIPTS)/convergence_run.py --capsim $(CAPSIM) --threads $(THREADS) \
+	  --scene "$$(sed -n 1p $<)" --sets-line "$$(sed -n 2p $<)" --out $(CONVDIR)/$*
+
+$(CONV_OUT).png $(CONV_OUT).pdf $(CONV_OUT).md $(CONV_OUT).tsv &: $(SCRIPTS)/convergence.py $(wildcard ../presets/*.ini) $(CONV_POINTS) $(COMMON) $(call CONV_SUMM,$(CONV_NAMES))
+	$(PY) $(SCRIPTS)/convergence.py $(CONV_ARGS)
+
+clean-convergence:
+	rm -rf $(CONVDIR) $(CONV_OUT).*

@@ -28,3 +28,7 @@ add_test(NAME xdmf_consistency COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_D
 # The paper stage end to end at the reduced resolution (all figures, tables, report).
 add_test(NAME paper_quick COMMAND make -C ${PROJECT_SOURCE_DIR}/paper QUICK=1 CAPSIM=$<TARGET_FILE:capsim> -j2 all)
 set_tests_properties(paper_quick PROPERTIES TIMEOUT 1500)
+
+# The speed-against-error study's metrics on synthetic runs, and the presets against their study points.
+add_test(NAME convergence_metrics COMMAND /usr/bin/python3 -B ${CMAKE_CURRENT_SOURCE_DIR}/convergence_metrics_test.py
+                                          $<TARGET_FILE:capsim>)

@@ -171,6 +171,20 @@ def read_md(path):
         return f.read().rstrip("\n").split("\n")
 
 
+def convergence_section(a):
+    """The speed-against-error study when it has been made (it is not part
+    of `all`: `make -C paper convergence`, docs/convergence.md)."""
+    L = ["## Speed against error", ""]
+    table = os.path.join(a.figdir, "convergence.md")
+    if not os.path.exists(table):
+        return L + ["Not made for this report: `make -C paper%s convergence` (docs/convergence.md)."
+                    % (" QUICK=1" if a.mode == "quick" else ""), ""]
+    L += ["![convergence](%s/convergence.png)" % a.figdir, "",
+          "Error against CPU time, front of the numerical sweeps marked. PDF: `paper/%s/convergence.pdf`, "
+          "TSV: `paper/%s/convergence.tsv`." % (a.figdir, a.figdir), ""]
+    return L + read_md(table) + [""]
+
+
 def build_md(a, res, runs, pv):
     quick = a.mode == "quick"
     npass = sum(r["result"] == "pass" for r in res)
@@ -233,6 +247,7 @@ def build_md(a, res, runs, pv):
     L.append("")
     L += read_md(os.path.join(a.figdir, "table2.md"))
     L.append("")
+    L += convergence_section(a)
     L.append("## Runs and run times")
     L.append("")
     L += runs_section(runs, a.mode, a.runs)
