@@ -4,6 +4,7 @@ DEVIATIONS.md D50, D54), on synthetic runs with known answers:
   - the smoothed force of a linear curve is the line itself (window +-1 % H0);
   - the relative L2 distance of F and 1.1 F is 0.1, of F and F is 0;
   - the peak force is the largest smoothed force up to the first broken bond;
+  - a speed past integrator.max_speed ends a run as a blow-up;
   - the Pareto front keeps exactly the non-dominated points;
   - every preset file resolves (capsim check) to the configuration of the
     study point that stands for it.
@@ -14,6 +15,7 @@ import subprocess
 import sys
 import tempfile
 
+import h5py
 import numpy as np
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -22,7 +24,7 @@ import convergence as cv  # noqa: E402
 import convergence_points as cp  # noqa: E402
 
 
-def fake_run(root, name, disp, force, first_break):
+def fake_run(root, name, disp, force, first_break, speed=None):
     d = os.path.join(root, name)
     os.makedirs(d)
     with open(os.path.join(d, "summary.json"), "w") as f:
@@ -32,9 +34,11 @@ def fake_run(root, name, disp, force, first_break):
     with open(os.path.join(d, "cost.json"), "w") as f:
         json.dump({"cpu_seconds": 1.0, "wall_seconds": 2.0}, f)
     with open(os.path.join(d, "observables.csv"), "w") as f:
-        f.write("displacement_percent,plate_force_N,max_density_deviation\n")
-        for x, y in zip(disp, force):
-            f.write("%.15g,%.17g,0.01\n" % (100 * x, y))
+        f.write("displacement_percent,plate_force_N,max_density_deviation,max_speed_m_per_s\n")
+        for x, y, v in zip(disp, force, speed if speed is not None else np.zeros_like(disp)):
+            f.write("%.15g,%.17g,0.01,%.6g\n" % (100 * x, y, v))
+    with h5py.File(os.path.join(d, "run.h5"), "w") as f:
+        f.create_group("/parameters/capsim").attrs["config"] = "[integrator]\nmax_speed = 100\n"
     return cv.Point(root, name)
 
 
@@ -69,6 +73,11 @@ def metric_checks(failures):
         check(abs(e["F30"] - 0.1) < 1e-9 and e["d_pk"] == 0.0, "F30 / d_pk errors wrong: %s" % e, failures)
         same = cv.errors_window(ref, ref, 0.5)
         check(same["L2"] == 0.0, "L2 of a run against itself is %s" % same["L2"], failures)
+        # A speed past integrator.max_speed ends the run there, even if capsim did not stop it.
+        fast = np.where(d > 0.2, 1e3, 1.0)
+        blown = fake_run(tmp, "blown", d, line, fb, speed=fast)
+        check(blown.blew_up and abs(blown.d_end - d[d <= 0.2][-1]) < 1e-12,
+              "blow-up at 20 %% not detected (blew_up %s, end %s)" % (blown.blew_up, blown.d_end), failures)
     front = cv.pareto_front([(1, 5), (2, 3), (3, 4), (4, 1), (5, 1)])
     check(front == [0, 1, 3], "Pareto front %s, expected [0, 1, 3]" % front, failures)
 

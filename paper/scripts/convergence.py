@@ -15,6 +15,7 @@ Relative errors against the reference point of the sweep; d_pk as an
 absolute difference in % of H0.
 """
 import argparse
+import configparser
 import json
 import math
 import os
@@ -45,11 +46,23 @@ class Point:
         with open(os.path.join(d, "cost.json")) as f:
             self.cost = json.load(f)
         obs = np.genfromtxt(os.path.join(d, "observables.csv"), delimiter=",", names=True)
-        self.disp = obs["displacement_percent"] / 100.0
-        self.force = obs["plate_force_N"]
-        self.rho_dev = obs["max_density_deviation"]
         self.status = self.summary["status"]
         self.blew_up = self.status.startswith("failed")
+        # A blow-up the run did not stop for (D52): the first row with a
+        # speed past integrator.max_speed or a non-finite value ends the run.
+        cfg = configparser.ConfigParser(inline_comment_prefixes=("#",))
+        cfg.read_string(self.config_text())
+        bound = float(cfg.get("integrator", "max_speed"))
+        bad = ~(obs["max_speed_m_per_s"] <= bound) | ~np.isfinite(obs["plate_force_N"])
+        rows = len(bad) if not bad.any() else int(np.argmax(bad))
+        if rows < len(bad):
+            self.blew_up = True
+            self.status = "blow-up not stopped by the run (row %d: speed %.3g m/s)" % (
+                rows, obs["max_speed_m_per_s"][rows])
+        rows = max(rows, 1)
+        self.disp = obs["displacement_percent"][:rows] / 100.0
+        self.force = obs["plate_force_N"][:rows]
+        self.rho_dev = obs["max_density_deviation"][:rows]
         self.d_end = float(self.disp.max())
         self.d_fb = self.summary.get("first_break_displacement")
         if self.d_fb is not None and self.d_fb > self.d_end:
@@ -94,13 +107,13 @@ class Point:
     def values(self):
         """The scalar metrics of this run alone (None where undefined)."""
         v = {}
-        if self.d_fb is not None:
+        if self.d_fb is not None and not self.blew_up:
             g = self.grid(self.d_fb + SMOOTH)
             f = self.smoothed(g)
             v["F_pk"] = nanmax(f)
         else:
             v["F_pk"] = None
-        v["d_pk"] = self.d_fb
+        v["d_pk"] = None if self.blew_up else self.d_fb
         for d in FIXED_D:
             x = float(self.smoothed(d)[0])
             v["F%d" % round(100 * d)] = None if math.isnan(x) else x
@@ -311,6 +324,10 @@ MARKERS = {"dt": "o", "safety": "s", "dl": "D", "hdl": "^", "c0": "v", "speed": 
            "noise": "x", "preset": "*"}
 
 
+COLORS = {"dt": "C0", "safety": "C1", "dl": "C2", "hdl": "C3", "c0": "C4", "speed": "C5", "rep": "C6",
+          "noise": "C7", "preset": "C8"}
+
+
 def pareto_front(xy):
     """Indices of the points no other point beats in both cost and error."""
     idx = sorted(range(len(xy)), key=lambda i: (xy[i][0], xy[i][1]))
@@ -343,8 +360,10 @@ def figure(study, outbase):
                     xy.append((r["point"].cpu, err))
                     labels.append("%s %s" % (sw.key, value_label(sw, r["value"])))
             if xs:
-                ax.scatter(xs, ys, marker=MARKERS.get(sw.key, "o"), s=36, label=sw.title,
-                           facecolors="none" if not sw.numerical else None)
+                # filled: numerical choices (on the front); open: model inputs
+                ax.plot(xs, ys, ls="none", marker=MARKERS.get(sw.key, "o"), ms=6, color=COLORS[sw.key],
+                        mfc=COLORS[sw.key] if sw.numerical else "none",
+                        label=sw.title + ("" if sw.numerical else " (model input)"))
         if xy:
             front = pareto_front(xy)
             fx = [xy[i][0] for i in front]

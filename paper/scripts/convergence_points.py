@@ -107,9 +107,10 @@ def sweeps(mode):
     out = []
 
     # Fixed timestep, from the paper's 1e-10 s (full) to past the stability
-    # limit (about 5.7e-9 s full, 8.5e-9 s QUICK by the Gershgorin bound).
-    dts = ([1e-9, 2e-9, 4e-9, 6e-9, 8e-9, 1e-8, 1.2e-8] if quick else
-           [1e-10, 3e-10, 1e-9, 2e-9, 3e-9, 4e-9, 5e-9, 6e-9, 7e-9, 8e-9])
+    # limit. The adaptive step's Gershgorin bound (5.7e-9 s full, 8.5e-9 s
+    # QUICK) is conservative: QUICK runs at 1.2e-8 s still complete.
+    dts = ([1e-9, 2e-9, 4e-9, 6e-9, 8e-9, 1e-8, 1.2e-8, 1.5e-8, 2e-8, 2.5e-8, 3e-8] if quick else
+           [1e-10, 3e-10, 1e-9, 2e-9, 4e-9, 6e-9, 8e-9, 1e-8, 1.2e-8, 1.5e-8, 2e-8])
     s = Sweep("dt", "fixed timestep dt", "s", True, dts[0])
     for dt in dts:
         s.add(dt, "dt-" + g(dt), {"integrator.timestep": "fixed", "integrator.dt": dt})
