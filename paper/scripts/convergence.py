@@ -341,7 +341,7 @@ def pareto_front(xy):
 
 def figure(study, outbase):
     plt = cr.mpl()
-    fig, axes = plt.subplots(1, 2, figsize=(12, 5.2))
+    fig, axes = plt.subplots(1, 2, figsize=(12, 6.2))
     panels = (("L2", "whole-curve error (relative L2 of smoothed F(d))"),
               ("F_pk", "peak-force error (F_pk, up to the first broken bond)"))
     for ax, (metric, ylabel) in zip(axes, panels):
@@ -363,7 +363,7 @@ def figure(study, outbase):
                 # filled: numerical choices (on the front); open: model inputs
                 ax.plot(xs, ys, ls="none", marker=MARKERS.get(sw.key, "o"), ms=6, color=COLORS[sw.key],
                         mfc=COLORS[sw.key] if sw.numerical else "none",
-                        label=sw.title + ("" if sw.numerical else " (model input)"))
+                        label=sw.title + ("" if sw.numerical or sw.key in ("noise", "preset") else " (model input)"))
         if xy:
             front = pareto_front(xy)
             fx = [xy[i][0] for i in front]
@@ -378,7 +378,11 @@ def figure(study, outbase):
         ax.set_yscale("log")
         ax.set_xlabel("CPU time of the run, s (1 thread)")
         ax.set_ylabel(ylabel)
-    axes[0].legend(fontsize=7, loc="best")
+    handles, labels = axes[0].get_legend_handles_labels()
+    fig.legend(handles, labels, fontsize=8, loc="lower center", ncol=4, bbox_to_anchor=(0.5, -0.02))
+    fig.subplots_adjust(bottom=0.24)
+    fig.text(0.5, 0.905, "errors against each sweep's most resolved point; below the dashed noise floor "
+             "a difference is not resolved", ha="center", fontsize=8)
     fig.suptitle("capsim speed against error, around the validation preset (%s, window 0-%.0f %% of H0)%s"
                  % ("paper resolution" if study.mode == "full" else "QUICK, dL = 1.6 um", 100 * study.w_end,
                     "\npartial: %d of %d points run" % (len(study.points), len(study.points) + len(study.missing))
