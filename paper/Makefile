@@ -161,8 +161,8 @@ clean-runs:
 # Speed against error (issue 6; docs/convergence.md, DEVIATIONS.md D50-D54):
 # each numerical choice swept alone around the validation preset. Not part
 # of `all`.
-#   make -C paper QUICK=1 -j2 convergence      coarse capsule (dL = 1.6 um), ~15 min on 2 idle cores
-#   make -C paper -j2 convergence              paper resolution: days of CPU (dt = 1e-10 s, dL = 0.5 um)
+#   make -C paper QUICK=1 -j2 convergence      coarse capsule (dL = 1.6 um), 540 s of CPU, ~5 min on 2 idle cores
+#   make -C paper -j2 convergence              paper resolution: about 3.5 h of CPU (dt = 1e-10 s, dL = 0.5 um)
 #   make -C paper -j2 convergence-points P="base preset-fast"   some points only
 #   make -C paper convergence-partial          figure and table from the points run so far
 CONV_POINTS := $(SCRIPTS)/convergence_points.py
