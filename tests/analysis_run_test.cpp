@@ -101,7 +101,7 @@ TEST(AnalysisRun, SummaryHasTheFractureModeAndReleaseMetrics) {
 
   const long fluid = j["particles"]["fluid"];
   const long released = std::lround(j["fluid_released_fraction"].get<double>() * double(fluid));
-  ASSERT_GT(released, 0) << "no fluid left the capsule: the release path is not exercised";
+  ASSERT_GT(released, fluid / 100) << "no fluid left the capsule: the release path is not exercised";
   EXPECT_EQ(j["release_exits"].get<long>(), released);
   const double u = j["release_uniformity_index"], r = j["release_resultant_length"];
   EXPECT_NEAR(u + r, 1.0, 1e-12);

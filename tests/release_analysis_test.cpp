@@ -109,6 +109,25 @@ TEST(ReleaseAnalysis, RatesOverTheStatedWindows) {
   EXPECT_NEAR(a.after_onset.per_second, 2 * 0.1 / 31e-6, 1e-6 * 6452);
 }
 
+TEST(ReleaseAnalysis, DirectionsNeedMoreThanOnePercentOut) {
+  // One particle out of 100 at the end (1 %, not more): the index is not
+  // defined; two (2 %) define it, here two opposite exits: 1 - R = 1.
+  RunRecord r = linear_release(50.5e-6);
+  r.observables.released.back() = 0.01;
+  r.exits.step.assign(100, -1);
+  r.exits.time.assign(100, -1);
+  r.exits.offset.assign(100, Vec3::Zero());
+  r.exits.step[3] = 7;
+  r.exits.offset[3] = Vec3(0, 0, 1e-5);
+  EXPECT_FALSE(analyze_release(r).directions_defined);
+  r.observables.released.back() = 0.02;
+  r.exits.step[4] = 8;
+  r.exits.offset[4] = Vec3(0, 0, -1e-5);
+  const ReleaseAnalysis a = analyze_release(r);
+  ASSERT_TRUE(a.directions_defined);
+  EXPECT_NEAR(a.directions.uniformity_index, 1.0, 1e-12);
+}
+
 TEST(ReleaseAnalysis, NoBreakNoRate) {
   RunRecord r = linear_release(-1);
   r.bonds.step = {-1};
@@ -117,5 +136,6 @@ TEST(ReleaseAnalysis, NoBreakNoRate) {
   EXPECT_FALSE(a.after_first_break.defined);
   EXPECT_FALSE(a.after_onset.defined);
   EXPECT_EQ(a.exits, 0u);
+  EXPECT_FALSE(a.directions_defined);
   EXPECT_TRUE(std::isnan(a.directions.uniformity_index));
 }

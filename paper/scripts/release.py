@@ -27,7 +27,7 @@ def uniformity_series(run):
 
 def histogram(run):
     ra = run.s("release_analysis")
-    if not ra or not run.s("release_exits"):
+    if not ra or run.s("release_uniformity_index") is None:  # nothing, or <= 1 % out (D21)
         return None
     return np.array(ra["histogram"]["counts"], dtype=float)
 

@@ -132,8 +132,11 @@ def fracture_release_section(runs):
             r = runs[cr.grid_name(kb, rmax)]
             m = fm.fracture_mode(r)
             u = r.s("release_uniformity_index")
-            rel = "none released" if u is None else "%.2f, %s (%d)" % (
-                u, "one side" if u < ONE_SIDED_BELOW else "spread", r.s("release_exits"))
+            n = r.s("release_exits")
+            if u is None:
+                rel = "undefined: %d exits, <= 1 %% out" % n if n else "none released"
+            else:
+                rel = "%.2f, %s (%d)" % (u, "one side" if u < ONE_SIDED_BELOW else "spread", n)
             w = words.get(kb, ("not stated", "not stated"))
             L.append("| %g | %g | %s (%d) | %s | %s | %s |" % (kb, rmax, m["mode"], m["cracks"], w[0], rel, w[1]))
     return L

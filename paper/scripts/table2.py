@@ -37,7 +37,7 @@ def release_cell(run):
         return "(no fluid)"
     u, n = run.s("release_uniformity_index"), run.s("release_exits")
     if u is None:
-        return "none released"
+        return "undefined: %d exits, <= 1 %% out" % n if n else "none released"
     return "%.2f (%s; %d exits)" % (u, "one-sided" if u < ONE_SIDED_BELOW else "spread", n)
 
 

@@ -56,6 +56,7 @@ ReleaseAnalysis analyze_release(const RunRecord& run, const ReleaseOptions& opti
   a.exits = offsets.size();
   a.directions = direction_distribution(offsets, options.bins);
   if (!run.observables.released.empty()) a.final_fraction = run.observables.released.back();
+  a.directions_defined = a.final_fraction > options.onset_fraction && a.directions.samples > 0;
   if (run.fluid_particles == 0) return a;
   a.after_first_break = after_first_break(run);
   a.after_onset = after_onset(run, options);

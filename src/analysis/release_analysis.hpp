@@ -10,6 +10,10 @@
 // Each rate is delta f / delta displacement (per unit fraction of H0) and
 // delta f / delta t (1/s); NaN when the window is empty, undefined when the
 // run never broke (or never released 1 %).
+// The direction indices are defined only when more than 1 % of the fluid is
+// out at the end (the rupture criterion): below that the few particles out
+// are as likely the envelope's noise (DEVIATIONS.md D24) as a release, and
+// one particle would read as a perfectly one-sided release.
 #include <string>
 
 #include "analysis/direction_distribution.hpp"
@@ -35,6 +39,7 @@ struct ReleaseRate {
 
 struct ReleaseAnalysis {
   DirectionDistribution directions;
+  bool directions_defined = false;  // final fraction > onset_fraction and at least one exit
   ReleaseRate after_first_break, after_onset;
   std::size_t exits = 0;          // fluid particles with an exit record
   double final_fraction = 0;      // -, last row's fluid_released_fraction

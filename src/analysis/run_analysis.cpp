@@ -82,10 +82,11 @@ json histogram_json(const DirectionDistribution& d) {
 
 json release_details(const ReleaseAnalysis& r) {
   const DirectionDistribution& d = r.directions;
-  const bool has_mean = d.samples > 0 && d.mean_direction.norm() > 0;
+  const bool has_mean = r.directions_defined && d.mean_direction.norm() > 0;
   return {{"exit_source", r.exit_source},
           {"direction_rule", "exit point of each released fluid particle about the shell centroid at its first "
-                             "release; uniformity index = 1 - |mean unit direction|"},
+                             "release; uniformity index = 1 - |mean unit direction|; defined when more than "
+                             "1 % of the fluid is out at the end"},
           {"mean_direction", has_mean ? json({d.mean_direction.x(), d.mean_direction.y(), d.mean_direction.z()})
                                       : json(nullptr)},
           {"mean_direction_polar_angle_rad",
@@ -118,9 +119,10 @@ json analysis_summary(const RunAnalysis& a) {
   const ReleaseAnalysis& r = a.release;
   const bool fluid = a.has_fluid;
   j["release_exits"] = fluid ? json(r.exits) : json(nullptr);
-  j["release_uniformity_index"] = fluid ? number_or_null(r.directions.uniformity_index) : json(nullptr);
-  j["release_resultant_length"] = fluid ? number_or_null(r.directions.resultant_length) : json(nullptr);
-  j["release_direction_entropy"] = fluid ? number_or_null(r.directions.entropy_index) : json(nullptr);
+  const bool dirs = fluid && r.directions_defined;
+  j["release_uniformity_index"] = dirs ? number_or_null(r.directions.uniformity_index) : json(nullptr);
+  j["release_resultant_length"] = dirs ? number_or_null(r.directions.resultant_length) : json(nullptr);
+  j["release_direction_entropy"] = dirs ? number_or_null(r.directions.entropy_index) : json(nullptr);
   const bool rate = fluid && r.after_first_break.defined;
   j["release_rate_per_displacement"] = rate ? number_or_null(r.after_first_break.per_displacement) : json(nullptr);
   j["release_rate_per_second"] = rate ? number_or_null(r.after_first_break.per_second) : json(nullptr);

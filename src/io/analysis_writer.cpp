@@ -66,11 +66,12 @@ void write_release(hid_t file, const ReleaseAnalysis& r) {
   h5::set_attribute(m.id(), "unit", std::string("1"));
   h5::set_attribute(id, "exits", std::int64_t(r.exits));
   h5::set_attribute(id, "exit_source", r.exit_source);
-  h5::set_attribute(id, "uniformity_index", d.uniformity_index);
-  h5::set_attribute(id, "resultant_length", d.resultant_length);
-  h5::set_attribute(id, "entropy_index", d.entropy_index);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const bool dirs = r.directions_defined;
+  h5::set_attribute(id, "uniformity_index", dirs ? d.uniformity_index : nan);
+  h5::set_attribute(id, "resultant_length", dirs ? d.resultant_length : nan);
+  h5::set_attribute(id, "entropy_index", dirs ? d.entropy_index : nan);
   const auto rate = [&](const char* name, const ReleaseRate& x) {
-    const double nan = std::numeric_limits<double>::quiet_NaN();
     h5::set_attribute(id, std::string(name) + "_per_displacement", x.defined ? x.per_displacement : nan);
     h5::set_attribute(id, std::string(name) + "_per_second", x.defined ? x.per_second : nan);
   };
