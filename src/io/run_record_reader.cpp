@@ -64,13 +64,17 @@ FluidExits exits_from_frames(hid_t file, ParticleSystem p, double spacing) {
   return tracker.exits();
 }
 
-FluidExits stored_exits(hid_t file) {
+}  // namespace
+
+FluidExits read_fluid_exits(hid_t file) {
   FluidExits e;
   e.step = read_all<std::int64_t>(file, layout::kFluidExitStep, H5T_NATIVE_INT64);
   e.time = read_all<double>(file, layout::kFluidExitTime, H5T_NATIVE_DOUBLE);
   e.offset = as_vec3(read_all<double>(file, layout::kFluidExitOffset, H5T_NATIVE_DOUBLE, 3));
   return e;
 }
+
+namespace {
 
 void read_bonds(hid_t file, RunRecord& r) {
   const auto pairs = read_all<std::int32_t>(file, layout::kBonds, H5T_NATIVE_INT32, 2);
@@ -108,7 +112,7 @@ RunRecord read_run_record(hid_t file) {
   read_bonds(file, r);
   read_observables(file, r);
   if (h5::exists(file, layout::kFluidExitStep)) {
-    r.exits = stored_exits(file);
+    r.exits = read_fluid_exits(file);
     r.exit_source = kExitsFromObservations;
   } else {
     r.exits = exits_from_frames(file, std::move(first), r.spacing);

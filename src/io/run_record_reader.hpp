@@ -15,4 +15,8 @@ inline constexpr const char* kExitsFromFrames = "frames (every output.frame_inte
 
 RunRecord read_run_record(hid_t file);
 
+// The stored /fluid_exit record (a restarted run continues it with
+// FluidExitTracker(read_fluid_exits(file))). Throws if the file has none.
+FluidExits read_fluid_exits(hid_t file);
+
 }  // namespace capsim
