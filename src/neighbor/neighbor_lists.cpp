@@ -125,6 +125,8 @@ void NeighborLists::sweep(const ParticleSystem& p, const Sweep& s) {
     list->neighbor.resize(list->offset.back());
     std::size_t at = 0;
     for (const auto& local : scratch_) {
+      // memcpy from an empty vector's null data() is undefined even for 0 bytes (UBSan).
+      if (local[l].empty()) continue;
       std::memcpy(list->neighbor.data() + at, local[l].data(), local[l].size() * sizeof(std::uint32_t));
       at += local[l].size();
     }
