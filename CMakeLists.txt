@@ -22,7 +22,8 @@ if(CAPSIM_NATIVE)
   add_compile_options(-march=native)
 endif()
 if(CAPSIM_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  # Any UB report is fatal, so that a test under the sanitizers fails on it.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

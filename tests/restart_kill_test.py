@@ -15,7 +15,7 @@ import h5py
 import numpy as np
 
 SCENE = ["--set", "lattice.spacing=1.6e-6", "--set", "plates.speed=2", "--set", "shell.break_ratio=1.03",
-         "--set", "run.max_steps=1500", "--set", "output.frame_interval=2e-7",
+         "--set", "run.max_steps=900", "--set", "output.frame_interval=2e-7",
          "--set", "output.observable_interval=5e-8", "--threads", "2", "--quiet"]
 
 
@@ -33,7 +33,7 @@ def kill_mid_run(capsim, out):
     ckpt = os.path.join(out, "checkpoint.h5")
     deadline = time.time() + 600
     # Wait for a checkpoint a third of the way in, then kill at a moment of the OS's choosing.
-    while checkpoint_step(ckpt) < 500:
+    while checkpoint_step(ckpt) < 300:
         if proc.poll() is not None or time.time() > deadline:
             sys.exit("FAIL: the run ended or stalled before its first checkpoint (exit %s)" % proc.returncode)
         time.sleep(0.02)

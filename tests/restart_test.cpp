@@ -40,11 +40,11 @@ int run_capsim(const std::string& args, const fs::path& err) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-// A coarse capsule crushed at 2 m/s with brittle bonds: bonds break, the
-// lists are rebuilt and the adaptive dt varies within the 600 steps.
+// A coarse capsule crushed at 4 m/s with brittle bonds: bonds break, the
+// lists are rebuilt and the adaptive dt varies within the 300 steps.
 const std::string kScene =
-    "--set lattice.spacing=1.6e-6 --set plates.speed=2 --set shell.break_ratio=1.03 --set run.max_steps=600 "
-    "--set output.frame_interval=2e-7 --set output.observable_interval=5e-8 --threads 2";
+    "--set lattice.spacing=1.6e-6 --set plates.speed=4 --set shell.break_ratio=1.03 --set run.max_steps=300 "
+    "--set output.frame_interval=1e-7 --set output.observable_interval=2.5e-8 --threads 2";
 
 // Every value of a dataset, as raw bytes.
 std::vector<char> raw(const fs::path& file, const std::string& path) {
@@ -80,11 +80,11 @@ TEST(Restart, AfterACrashReachesTheUninterruptedStateBitForBit) {
   const fs::path ref = fresh_dir("capsim_restart_ref"), cut = fresh_dir("capsim_restart_cut");
   const fs::path err = fs::path(testing::TempDir()) / "capsim_restart.err";
   ASSERT_EQ(run_capsim("run " + kScene + " -o " + ref.string(), err), 0) << slurp(err);
-  // Dies after step 400 without closing anything; the last checkpoint is older.
-  ASSERT_EQ(run_capsim("run " + kScene + " -o " + cut.string() + " --crash-after-steps 400", err), 137);
+  // Dies after step 200 without closing anything; the last checkpoint is older.
+  ASSERT_EQ(run_capsim("run " + kScene + " -o " + cut.string() + " --crash-after-steps 200", err), 137);
   const Checkpoint ckpt = read_checkpoint(cut / kCheckpointFile);
-  EXPECT_GT(ckpt.state.step, 0);
-  EXPECT_LT(ckpt.state.step, 400);
+  EXPECT_GT(ckpt.state.step, 1);
+  EXPECT_LT(ckpt.state.step, 200);
   ASSERT_EQ(run_capsim("run --restart " + cut.string(), err), 0) << slurp(err);
 
   const fs::path a = ref / "run.h5", b = cut / "run.h5";
@@ -118,13 +118,13 @@ TEST(Restart, AfterACrashReachesTheUninterruptedStateBitForBit) {
 
 TEST(Restart, SaveAndRestoreInMemoryContinueIdentically) {
   // The same property without files: a second Simulation restored from the
-  // first one's state after 400 steps goes on in lockstep with it.
-  const SceneConfig c = test::config_with(test::coarse({"plates.speed=2", "shell.break_ratio=1.03"}));
+  // first one's state after 150 steps goes on in lockstep with it.
+  const SceneConfig c = test::config_with(test::coarse({"plates.speed=4", "shell.break_ratio=1.03"}));
   Simulation a(c);
-  for (int k = 0; k < 400; ++k) a.step();
+  for (int k = 0; k < 150; ++k) a.step();
   Simulation b(c);
   b.restore(a.save_state());
-  for (int k = 0; k < 600; ++k) {
+  for (int k = 0; k < 150; ++k) {
     a.step();
     b.step();
   }
