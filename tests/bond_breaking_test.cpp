@@ -1,6 +1,9 @@
 // Bond breakage (lsm/bond_network.hpp): exactly past the threshold, for good.
 #include <gtest/gtest.h>
 
+#include <omp.h>
+
+#include "lsm/bond_forces.hpp"
 #include "lsm/bond_network.hpp"
 
 using namespace capsim;
@@ -58,4 +61,47 @@ TEST(BondBreaking, ThresholdIsRelativeToEachBondsRestLength) {
   EXPECT_EQ(b.break_overstretched(p.position, 1.2, 1, 0.0), 1u);
   EXPECT_FALSE(b.intact(0));
   EXPECT_TRUE(b.intact(1));
+}
+
+// The step breaks bonds inside the force pass (lsm/bond_forces.hpp); the
+// separate break_overstretched + add_bond_forces is its reference.
+TEST(BondBreaking, FusedPassMatchesBreakThenForces) {
+  const auto build = [](ParticleSystem& p, BondNetwork& b) {
+    // A chain of 40 particles, its bonds compressed or stretched by up to 25 %.
+    for (int k = 0; k < 40; ++k) p.add(Kind::Shell, Vec3(1e-6 * k + 0.25e-6 * (k % 4), 0.05e-6 * (k % 3), 0), 1e-15);
+    p.finish();
+    for (std::uint32_t k = 0; k + 1 < 40; ++k) b.add(k, k + 1, 1e-6);
+    for (std::uint32_t k = 0; k + 2 < 40; k += 3) b.add(k, k + 2, 2e-6);
+    b.finalize(p.shell);
+  };
+  const HarmonicBond bond{4.67, 0.0};
+  const BondBreakRule rule{1.2, 7, 7e-9};
+  ParticleSystem p_ref, p_fused;
+  BondNetwork b_ref, b_fused;
+  build(p_ref, b_ref);
+  build(p_fused, b_fused);
+  const std::vector<Vec3> v(p_ref.size(), Vec3::Zero());
+  NeighborLists none;
+  const auto forces = [&](ParticleSystem& p, BondNetwork& b, bool fused) {
+    std::vector<double> stiff(p.size(), 0.0);
+    ForceAccumulator acc;
+    acc.bind(omp_get_max_threads(), p, stiff);
+    const ForceContext ctx{p, v, none, b, 0, 0};
+    std::size_t broke = 0;
+    if (fused) broke = break_and_add_bond_forces(ctx, b, rule, bond, acc);
+    else {
+      broke = b.break_overstretched(p.position, rule.ratio, rule.step, rule.time);
+      add_bond_forces(ctx, bond, acc);
+    }
+    acc.reduce(p);
+    return broke;
+  };
+  const std::size_t broke_ref = forces(p_ref, b_ref, false);
+  EXPECT_GT(broke_ref, 0u);
+  EXPECT_LT(broke_ref, b_ref.size());
+  EXPECT_EQ(forces(p_fused, b_fused, true), broke_ref);
+  EXPECT_EQ(b_fused.broken_count(), b_ref.broken_count());
+  EXPECT_EQ(b_fused.broken_step(), b_ref.broken_step());
+  EXPECT_EQ(b_fused.broken_time(), b_ref.broken_time());
+  for (std::size_t i = 0; i < p_ref.size(); ++i) EXPECT_EQ(p_fused.force[i], p_ref.force[i]) << "particle " << i;
 }
