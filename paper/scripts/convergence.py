@@ -230,7 +230,7 @@ def value_label(sw, v):
     if sw.key == "noise":
         return ("base", "mass x (1+1e-12)", "speed x (1+1e-12)")[v]
     if sw.key == "preset":
-        return ("fast", "paper", "converged")[v]
+        return ("fast", "paper", "converged", "dL = 0.625 um", "dL = 0.5 um")[v]
     return "%g %s" % (v, sw.unit) if sw.unit not in ("1", "-") else "%g" % v
 
 

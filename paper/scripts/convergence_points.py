@@ -167,12 +167,17 @@ def sweeps(mode):
     # `converged` state exactly the sets of the base and the dL = t0/3 point
     # and are those runs (convergence.py checks that the files resolve to
     # the same configuration); `fast` runs from its own file.
+    # Their errors are against the finest resolution point (the finest run
+    # so far stands in with convergence-partial).
     if not quick:
-        s = Sweep("preset", "preset", "-", False, 2, log_x=False)
+        s = Sweep("preset", "preset", "-", False, 4, log_x=False)
         for i, (preset, name) in enumerate(PRESETS.items()):
             sets = ({SCENE_KEY: preset_file(preset)} if name.startswith("preset-") else
                     {} if name == "base" else resolution_sets(DL_CONVERGED))
             s.add(i, name, sets)
+        for i, n in ((3, 4), (4, 5)):
+            dl = sig4(SHELL_T0 / n)
+            s.add(i, "dl-%.4gum" % (dl * 1e6), resolution_sets(dl))
         out.append(s)
     return out
 
