@@ -293,7 +293,7 @@ BlowUpReport Simulation::diagnose(std::int64_t i, const std::string& cause) {
   r.time = time_;
   r.particle = i;
   r.cause = cause;
-  char head[320];
+  char head[512];
   if (i < 0) {
     r.kind = "upper plate";
     r.position = Vec3(0, 0, plate_.z());
