@@ -38,8 +38,9 @@ std::vector<double> copy_element(hid_t old_file, const std::string& path, Elemen
   const hsize_t rows = std::min(h5::shape(step.id())[0], std::min(h5::shape(time.id())[0], h5::shape(value.id())[0]));
   std::vector<std::int64_t> steps(rows);
   if (rows > 0) h5::read_rows(step.id(), H5T_NATIVE_INT64, 0, rows, steps.data());
+  // Steps only grow; a row out of order is one a killed run extended but never wrote.
   hsize_t keep = 0;
-  while (keep < rows && steps[keep] <= last_step) ++keep;
+  while (keep < rows && steps[keep] <= last_step && (keep == 0 || steps[keep] > steps[keep - 1])) ++keep;
   std::vector<double> times(keep);
   if (keep == 0) return times;
   h5::read_rows(time.id(), H5T_NATIVE_DOUBLE, 0, keep, times.data());
