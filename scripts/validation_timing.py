@@ -5,7 +5,7 @@ against the same run at the paper's dt = 1e-10 s and at a quarter of the
 plate speed.
 
   scripts/validation_timing.py [--capsim build/capsim] [--threads 2] [--out DIR]
-                               [--compare fixed quarter] [--end 0.75]
+                               [--compare fixed quarter] [--end 0.75] [--reuse]
 
 The plates start at contact distance, so the whole run is "from first
 contact"; --end sets run.end_displacement (past rupture at 70 %). Compared:
@@ -31,13 +31,15 @@ VARIANTS = {
 }
 
 
-def run(capsim, name, threads, out, end):
+def run(capsim, name, threads, out, end, reuse=False):
     d = os.path.join(out, name)
+    done = os.path.exists(os.path.join(d, "summary.json"))
     sets = ["run.end_displacement=%g" % end, "output.frame_interval=1e-3"] + VARIANTS[name]
     cmd = [capsim, "run", SCENE, "-o", d, "--threads", str(threads), "--quiet"]
     for s in sets:
         cmd += ["--set", s]
-    subprocess.run(cmd, check=True)
+    if not (reuse and done):
+        subprocess.run(cmd, check=True)
     with open(os.path.join(d, "summary.json")) as f:
         summary = json.load(f)
     with open(os.path.join(d, "observables.csv")) as f:
@@ -74,10 +76,13 @@ def main():
     ap.add_argument("--out", default="runs/validation-timing")
     ap.add_argument("--end", type=float, default=0.75)
     ap.add_argument("--compare", nargs="*", default=["fixed", "quarter"], choices=["fixed", "quarter"])
+    ap.add_argument("--reuse", action="store_true",
+                    help="read a variant's finished run in --out instead of running it again "
+                         "(e.g. the long fixed-dt run, or runs made in parallel at one thread each)")
     a = ap.parse_args()
-    results = {"adaptive": run(a.capsim, "adaptive", a.threads, a.out, a.end)}
+    results = {"adaptive": run(a.capsim, "adaptive", a.threads, a.out, a.end, a.reuse)}
     for name in a.compare:
-        results[name] = run(a.capsim, name, a.threads, a.out, a.end)
+        results[name] = run(a.capsim, name, a.threads, a.out, a.end, a.reuse)
     for name, (s, _, _) in results.items():
         print(f"{name:9s} steps {s['steps']:>9,d}  wall {s['wall_seconds']:8.1f} s  "
               f"rupture at {s['rupture_displacement']} with {s['rupture_force_N']} N; "
