@@ -1,9 +1,12 @@
 #!/usr/bin/env python3
 """A real kill -9: capsim is SIGKILLed mid-run, `capsim run --restart` continues
 it, and the end state equals an uninterrupted run's bit for bit (2 threads).
+Then Ctrl-C: a SIGINT run stops with exit 130 and a checkpoint of the very step
+it stopped at, so the restart loses no step and ends in the same state.
 
 usage: restart_kill_test.py CAPSIM_BINARY
 """
+import json
 import os
 import signal
 import subprocess
@@ -50,6 +53,31 @@ def kill_mid_run(capsim, out):
     return checkpoint_step(ckpt)
 
 
+def wait_for_checkpoint(proc, ckpt, step):
+    deadline = time.time() + 600
+    while checkpoint_step(ckpt) < step:
+        if proc.poll() is not None or time.time() > deadline:
+            sys.exit("FAIL: the run ended or stalled before its first checkpoint (exit %s)" % proc.returncode)
+        time.sleep(0.02)
+
+
+def interrupt_mid_run(capsim, out):
+    """SIGINT after the first checkpoints; returns the step the run stopped at."""
+    proc = subprocess.Popen([capsim, "run", *SCENE, "-o", out])
+    ckpt = os.path.join(out, "checkpoint.h5")
+    wait_for_checkpoint(proc, ckpt, 300)
+    time.sleep(0.1)
+    proc.send_signal(signal.SIGINT)
+    proc.wait()
+    if proc.returncode != 128 + signal.SIGINT:
+        sys.exit("FAIL: exit %d after SIGINT, expected %d" % (proc.returncode, 128 + signal.SIGINT))
+    with open(os.path.join(out, "summary.json")) as f:
+        stopped = json.load(f)["steps"]
+    if checkpoint_step(ckpt) != stopped:
+        sys.exit("FAIL: the run stopped at step %d but its checkpoint is of step %d" % (stopped, checkpoint_step(ckpt)))
+    return stopped
+
+
 def same_bits(a, b, what):
     a, b = np.ascontiguousarray(a), np.ascontiguousarray(b)
     if a.shape != b.shape or a.tobytes() != b.tobytes():
@@ -80,6 +108,18 @@ def main():
             sys.exit("FAIL: no bond broke; the case is too easy to show anything")
         print("PASS: killed with SIGKILL after checkpoint step %d; restart matches the uninterrupted run bit for bit "
               "(%d bonds broken)" % (step, broken))
+        stop = os.path.join(tmp, "interrupted")
+        stopped = interrupt_mid_run(capsim, stop)
+        subprocess.run([capsim, "run", "--restart", stop, "--quiet"], check=True)
+        with h5py.File(os.path.join(ref, "run.h5"), "r") as fa, h5py.File(os.path.join(stop, "run.h5"), "r") as fb:
+            # The interrupted run has one frame more (its state at the stop); the last ones must agree.
+            for name in ["position", "velocity", "density", "active", "intact_bonds"]:
+                el = "/particles/capsule/%s/value" % name
+                same_bits(fa[el][-1], fb[el][-1], "final " + name + " after SIGINT")
+            for name in ["bond_break_step", "bond_break_time"]:
+                same_bits(fa["/connectivity/" + name][:], fb["/connectivity/" + name][:], name + " after SIGINT")
+        print("PASS: SIGINT at step %d left a checkpoint of that step; the restart ends in the uninterrupted "
+              "run's state bit for bit" % stopped)
 
 
 if __name__ == "__main__":

@@ -114,6 +114,11 @@ class RunOutputs {
     sim.save_state(last_good_);
     if (checkpoint_interval_ > 0) checkpoint(sim);
   }
+  // An interrupted run (SIGINT, SIGTERM): a checkpoint of the state it stopped
+  // in, so that --restart goes on from there and no step is lost.
+  void checkpoint_at_stop(const Simulation& sim) {
+    if (checkpoint_interval_ > 0) checkpoint(sim);
+  }
   // A blow-up: the state on disk at the end is the last good one, marked as such.
   void write_last_good(Simulation& sim) {
     if (last_good_.position.empty()) return;
@@ -199,11 +204,13 @@ int drive(Simulation& sim, RunOutputs& out, Progress& progress, const RunOptions
   std::string status;
   std::optional<BlowUpReport> failure;
   int exit_code = 0;
+  bool interrupted = false;
   try {
     while (true) {
       if (const int sig = stop_signal_received()) {
         status = "interrupted: " + signal_name(sig);
         exit_code = 128 + sig;
+        interrupted = true;
         break;
       }
       const std::string reason = sim.stop_reason();
@@ -222,6 +229,7 @@ int drive(Simulation& sim, RunOutputs& out, Progress& progress, const RunOptions
       out.observe(sim, progress);
       out.frame(sim);
     }
+    if (interrupted) out.checkpoint_at_stop(sim);
   } catch (const BlowUpError& e) {
     // The failing state is not written: the last good one becomes the final frame.
     status = std::string("failed: ") + e.what();
