@@ -31,15 +31,19 @@ def checkpoint_step(path):
         return -1
 
 
-def kill_mid_run(capsim, out):
-    proc = subprocess.Popen([capsim, "run", *SCENE, "-o", out])
-    ckpt = os.path.join(out, "checkpoint.h5")
+def wait_for_checkpoint(proc, ckpt, step):
     deadline = time.time() + 600
-    # Wait for a checkpoint a third of the way in, then kill at a moment of the OS's choosing.
-    while checkpoint_step(ckpt) < 300:
+    while checkpoint_step(ckpt) < step:
         if proc.poll() is not None or time.time() > deadline:
             sys.exit("FAIL: the run ended or stalled before its first checkpoint (exit %s)" % proc.returncode)
         time.sleep(0.02)
+
+
+def kill_mid_run(capsim, out):
+    proc = subprocess.Popen([capsim, "run", *SCENE, "-o", out])
+    ckpt = os.path.join(out, "checkpoint.h5")
+    # Wait for a checkpoint a third of the way in, then kill at a moment of the OS's choosing.
+    wait_for_checkpoint(proc, ckpt, 300)
     time.sleep(0.1)
     proc.send_signal(signal.SIGKILL)
     proc.wait()
@@ -51,14 +55,6 @@ def kill_mid_run(capsim, out):
     if status != "running":
         sys.exit("FAIL: status after the kill is %r, expected 'running'" % status)
     return checkpoint_step(ckpt)
-
-
-def wait_for_checkpoint(proc, ckpt, step):
-    deadline = time.time() + 600
-    while checkpoint_step(ckpt) < step:
-        if proc.poll() is not None or time.time() > deadline:
-            sys.exit("FAIL: the run ended or stalled before its first checkpoint (exit %s)" % proc.returncode)
-        time.sleep(0.02)
 
 
 def interrupt_mid_run(capsim, out):
