@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <limits>
 
+#include "particles/block_loops.hpp"
+
 namespace capsim {
 namespace {
 
@@ -13,10 +15,9 @@ KickScan kick_and_scan(ParticleSystem& p, double half_dt, bool kick, const std::
   // "None" is the largest index: an OpenMP min reduction starts each thread's copy there.
   constexpr std::int64_t kNone = std::numeric_limits<std::int64_t>::max();
   std::int64_t bad = kNone;
-  const auto end = static_cast<std::int64_t>(p.shell.end);
-#pragma omp parallel for schedule(static) reduction(max : v_sq, a_sq, omega_sq, rho) reduction(min : bad)
-  for (std::int64_t i = p.fluid.begin; i < end; ++i) {
-    if (!p.active[i]) continue;
+#pragma omp parallel reduction(max : v_sq, a_sq, omega_sq, rho) reduction(min : bad)
+  for_each_in_blocks({p.fluid, p.shell}, [&](std::uint32_t i) {
+    if (!p.active[i]) return;
     const double m = p.mass[i];
     if (kick) p.velocity[i] += (half_dt / m) * p.force[i];
     const double s = p.velocity[i].squaredNorm();
@@ -25,24 +26,23 @@ KickScan kick_and_scan(ParticleSystem& p, double half_dt, bool kick, const std::
     a_sq = std::max(a_sq, p.force[i].squaredNorm() / (m * m));
     omega_sq = std::max(omega_sq, 2.0 * stiffness[i] / m);
     if (p.kind[i] == Kind::Fluid) rho = std::max(rho, p.density[i]);
-  }
+  });
   return {v_sq, a_sq, omega_sq, rho, bad == kNone ? -1 : bad};
 }
 
 }  // namespace
 
 void opening_kick_drift(ParticleSystem& p, double half_dt, double dt, std::vector<Vec3>& v_est) {
-  const auto end = static_cast<std::int64_t>(p.shell.end);
   v_est.resize(p.size());
-#pragma omp parallel for schedule(static)
-  for (std::int64_t i = p.fluid.begin; i < end; ++i) {
+#pragma omp parallel
+  for_each_in_blocks({p.fluid, p.shell}, [&](std::uint32_t i) {
     const Vec3 dv = (half_dt / p.mass[i]) * p.force[i];
     if (p.active[i]) {
       p.velocity[i] += dv;
       p.position[i] += dt * p.velocity[i];
     }
     v_est[i] = p.velocity[i] + dv;
-  }
+  });
 }
 
 void plate_velocity_estimate(const ParticleSystem& p, double upper_plate_velocity, std::vector<Vec3>& v_est) {

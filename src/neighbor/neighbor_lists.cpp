@@ -1,5 +1,7 @@
 #include "neighbor/neighbor_lists.hpp"
 
+#include "particles/block_loops.hpp"
+
 #include <omp.h>
 
 #include <algorithm>
@@ -81,11 +83,11 @@ void NeighborLists::build(const ParticleSystem& p) {
 
 bool NeighborLists::needs_rebuild(const ParticleSystem& p) const {
   const double limit_sq = 0.25 * plan_.skin * plan_.skin;
-  const auto n = static_cast<std::int64_t>(p.size());
   int moved = 0;
-#pragma omp parallel for schedule(static) reduction(| : moved)
-  for (std::int64_t i = 0; i < n; ++i)
+#pragma omp parallel reduction(| : moved)
+  for_each_in_blocks({p.fluid, p.shell, p.lower_plate, p.upper_plate}, [&](std::uint32_t i) {
     if (p.active[i] && (p.position[i] - reference_[i]).squaredNorm() > limit_sq) moved = 1;
+  });
   return moved != 0;
 }
 
