@@ -2,7 +2,8 @@
 """Issue 3's validation targets: wall time of the validation run from first
 contact to past rupture (adaptive dt, paper resolution), and its force curve
 against the same run at the paper's dt = 1e-10 s and at a quarter of the
-plate speed.
+plate speed: the peak of the smoothed curve up to rupture, the smoothed curves
+before the first broken bond (not chaotic yet), and the raw rows.
 
   scripts/validation_timing.py [--capsim build/capsim] [--threads 2] [--out DIR]
                                [--compare fixed quarter] [--end 0.75] [--reuse]
@@ -53,13 +54,36 @@ def at(disp, force, x):
     return float(np.interp(x, disp, force))
 
 
+def smoothed(disp, force, grid, window=0.02):
+    """Mean plate force within +-window/2 of each grid displacement: the
+    particle plate's force is stick-slip noisy (D7), single rows are not a curve."""
+    return np.array([force[np.abs(disp - g) <= window / 2].mean() for g in grid])
+
+
+def peak_force(summary, disp, force):
+    """Largest smoothed force up to the run's rupture (or its end): the peak of
+    the force curve in the sense of D40."""
+    end = summary["rupture_displacement"] or disp[-1]
+    return float(smoothed(disp, force, np.linspace(0.01, end, 200)).max())
+
+
 def compare(ref, other):
     (s0, d0, f0), (s1, d1, f1) = ref, other
     upto = min(s0["rupture_displacement"] or d0[-1], s1["rupture_displacement"] or d1[-1])
     grid = np.linspace(0.0, upto, 400)
     a, b = np.interp(grid, d0, f0), np.interp(grid, d1, f1)
     span = a.max() - a.min()
+    # Before either run breaks a bond the runs are not chaotic yet (D53): the
+    # smoothed curves there show a rate or dt effect on its own.
+    intact = min(s0["first_break_displacement"] or upto, s1["first_break_displacement"] or upto)
+    g = np.linspace(0.02, intact - 0.01, 60)
+    rel = smoothed(d1, f1, g) / smoothed(d0, f0, g) - 1
     return {
+        "smoothed_rel_before_first_break_mean": float(rel.mean()),
+        "smoothed_rel_before_first_break_min": float(rel.min()),
+        "smoothed_rel_before_first_break_max": float(rel.max()),
+        "first_break_displacement_diff": s1["first_break_displacement"] - s0["first_break_displacement"],
+        "peak_force_rel": peak_force(s1, d1, f1) / peak_force(s0, d0, f0) - 1,
         "rupture_force_rel": (s1["rupture_force_N"] - s0["rupture_force_N"]) / s0["rupture_force_N"],
         "rupture_displacement_diff": s1["rupture_displacement"] - s0["rupture_displacement"],
         "force_at_30_rel": at(d1, f1, 0.3) / at(d0, f0, 0.3) - 1,
