@@ -39,14 +39,21 @@ def wait_for_checkpoint(proc, ckpt, step):
         time.sleep(0.02)
 
 
-def kill_mid_run(capsim, out):
+def signal_mid_run(capsim, out, sig):
+    """Starts a run, waits for a checkpoint a third of the way in, then sends
+    sig at a moment of the OS's choosing; returns the ended process and the
+    checkpoint path."""
     proc = subprocess.Popen([capsim, "run", *SCENE, "-o", out])
     ckpt = os.path.join(out, "checkpoint.h5")
-    # Wait for a checkpoint a third of the way in, then kill at a moment of the OS's choosing.
     wait_for_checkpoint(proc, ckpt, 300)
     time.sleep(0.1)
-    proc.send_signal(signal.SIGKILL)
+    proc.send_signal(sig)
     proc.wait()
+    return proc, ckpt
+
+
+def kill_mid_run(capsim, out):
+    proc, ckpt = signal_mid_run(capsim, out, signal.SIGKILL)
     if proc.returncode != -signal.SIGKILL:
         sys.exit("FAIL: the run finished (exit %d) before the kill; lengthen run.max_steps" % proc.returncode)
     with h5py.File(os.path.join(out, "run.h5"), "r") as f:
@@ -59,12 +66,7 @@ def kill_mid_run(capsim, out):
 
 def interrupt_mid_run(capsim, out):
     """SIGINT after the first checkpoints; returns the step the run stopped at."""
-    proc = subprocess.Popen([capsim, "run", *SCENE, "-o", out])
-    ckpt = os.path.join(out, "checkpoint.h5")
-    wait_for_checkpoint(proc, ckpt, 300)
-    time.sleep(0.1)
-    proc.send_signal(signal.SIGINT)
-    proc.wait()
+    proc, ckpt = signal_mid_run(capsim, out, signal.SIGINT)
     if proc.returncode != 128 + signal.SIGINT:
         sys.exit("FAIL: exit %d after SIGINT, expected %d" % (proc.returncode, 128 + signal.SIGINT))
     with open(os.path.join(out, "summary.json")) as f:
