@@ -1,0 +1,23 @@
+#pragma once
+// Writing a file so that a crash never leaves it torn: the content goes to
+// NAME.tmp, is flushed to the disk, and replaces NAME by rename; the folder
+// is synced so that the rename itself survives a power loss. Every failure
+// is an IoError naming the file and the OS reason.
+#include <filesystem>
+#include <string>
+
+namespace capsim {
+
+// Replaces path by content, atomically and durably.
+void write_file_durably(const std::filesystem::path& path, const std::string& content);
+
+// fsync of a file (or folder) that is already written; IoError on failure.
+void sync_path(const std::filesystem::path& path);
+
+// Renames from to to and syncs the folder of to; IoError on failure.
+void rename_durably(const std::filesystem::path& from, const std::filesystem::path& to);
+
+// "path: what (OS reason)" from errno, as every IoError message reads.
+std::string os_failure(const std::filesystem::path& path, const std::string& what);
+
+}  // namespace capsim
