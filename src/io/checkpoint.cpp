@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "common/error.hpp"
+#include "io/durable_file.hpp"
 #include "io/hdf5_file.hpp"
 
 namespace capsim {
@@ -92,14 +93,6 @@ void read_array(hid_t f, const fs::path& path, const char* name, hid_t type, std
   if (rows > 0) h5::read_rows(d.id(), type, 0, rows, out.data());
 }
 
-void sync_file(const fs::path& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY);
-  if (fd < 0) throw Error(path.string() + ": cannot open to sync");
-  const int rc = ::fsync(fd);
-  ::close(fd);
-  if (rc != 0) throw Error(path.string() + ": fsync failed");
-}
-
 Checkpoint read_checkpoint_file(const fs::path& path) {
   h5::Handle file = h5::open_file_readonly(path.string());
   const hid_t f = file.id();
@@ -173,10 +166,8 @@ void write_checkpoint(const fs::path& path, const Checkpoint& c) {
         c, [&](const char* name, double v) { h5::set_attribute(r, name, v); },
         [&](const char* name, std::int64_t v) { h5::set_attribute(r, name, v); });
   }
-  sync_file(tmp);
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) throw Error(path.string() + ": cannot replace the checkpoint (" + ec.message() + ")");
+  sync_path(tmp);
+  rename_durably(tmp, path);
 }
 
 Checkpoint read_checkpoint(const fs::path& path) {

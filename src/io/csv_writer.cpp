@@ -6,6 +6,7 @@
 #include <iterator>
 
 #include "common/error.hpp"
+#include "io/durable_file.hpp"
 
 namespace capsim {
 
@@ -38,20 +39,19 @@ void truncate_observables_csv(const std::string& path, std::int64_t last_step) {
     if (count_fields(line) != fields || end == line.c_str() || *end != ',' || step > last_step) break;
     kept += line + "\n";
   }
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    out << kept;
-    if (!out) throw Error(tmp + ": cannot write");
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw Error(path + ": cannot replace");
+  write_file_durably(path, kept);
 }
 
 ObservablesCsv::ObservablesCsv(const std::string& path, bool append)
-    : file_(std::fopen(path.c_str(), append ? "a" : "w")) {
-  if (!file_) throw Error(path + ": cannot write");
+    : path_(path), file_(std::fopen(path.c_str(), append ? "a" : "w")) {
+  if (!file_) throw IoError(os_failure(path_, "cannot open for writing"));
   if (!append) std::fprintf(file_, "%s\n", kHeader);
-  std::fflush(file_);
+  flush();
+}
+
+void ObservablesCsv::flush() {
+  // A torn last line (kill -9 mid-write) is cut by the restart; a failed write is an error now.
+  if (std::ferror(file_) || std::fflush(file_) != 0) throw IoError(os_failure(path_, "cannot write"));
 }
 
 ObservablesCsv::~ObservablesCsv() {
@@ -64,7 +64,7 @@ void ObservablesCsv::write(const Observables& o) {
                o.lower_plate_force, static_cast<long long>(o.broken_bonds), o.mean_fluid_pressure,
                o.fluid_released_fraction, o.max_density_deviation, o.kinetic_energy, o.max_speed,
                o.release_resultant_length);
-  std::fflush(file_);
+  flush();
 }
 
 }  // namespace capsim

@@ -23,6 +23,8 @@ class ObservablesCsv {
   void write(const Observables& o);
 
  private:
+  void flush();
+  std::string path_;
   std::FILE* file_ = nullptr;
 };
 

@@ -5,12 +5,38 @@
 namespace capsim::h5 {
 namespace {
 
+// The innermost message of HDF5's error stack: for a failed system call it
+// carries errno's text ("No space left on device").
+herr_t keep_innermost(unsigned, const H5E_error2_t* e, void* out) {
+  if (e && e->desc) *static_cast<std::string*>(out) = e->desc;
+  return 0;
+}
+std::string hdf5_reason() {
+  std::string reason;
+  H5Ewalk2(H5E_DEFAULT, H5E_WALK_DOWNWARD, keep_innermost, &reason);
+  return reason.empty() ? "no reason given by HDF5" : reason;
+}
+std::string file_of(hid_t object) {
+  const ssize_t n = H5Fget_name(object, nullptr, 0);
+  if (n <= 0) return "HDF5 file";
+  std::string name(static_cast<std::size_t>(n), '\0');
+  H5Fget_name(object, name.data(), name.size() + 1);
+  return name;
+}
+
+// Reading: a failure means the file is not what it should be (bad input).
 hid_t check(hid_t id, const std::string& what) {
   if (id < 0) throw Error("HDF5: " + what);
   return id;
 }
 void check(herr_t status, const std::string& what, int) {
   if (status < 0) throw Error("HDF5: " + what);
+}
+// Writing: a failure is the system's (disk full, permission): IoError naming
+// the file and HDF5's reason.
+hid_t check_write(hid_t id, hid_t object, const std::string& what) {
+  if (id < 0) throw IoError(file_of(object) + ": " + what + " (" + hdf5_reason() + ")");
+  return id;
 }
 
 // HDF5 prints its own error stack to stderr by default; capsim reports errors itself.
@@ -34,19 +60,41 @@ Handle::~Handle() {
   if (id_ >= 0 && close_) close_(id_);
 }
 
+namespace {
+// The file format that single-writer/multiple-reader appending needs (HDF5 1.10).
+Handle latest_format_access() {
+  Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  H5Pset_libver_bounds(fapl.id(), H5F_LIBVER_LATEST, H5F_LIBVER_LATEST);
+  return fapl;
+}
+}  // namespace
+
 Handle create_file(const std::string& path) {
-  return {check(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), "cannot create " + path), H5Fclose};
+  Handle fapl = latest_format_access();
+  const hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.id());
+  if (id < 0) throw IoError(path + ": cannot create (" + hdf5_reason() + ")");
+  return {id, H5Fclose};
 }
 
 Handle open_file_readonly(const std::string& path) {
-  return {check(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), path + ": not a readable HDF5 run file"),
-          H5Fclose};
+  hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (id < 0) {
+    // A run still appending, or one killed while it did, keeps its file
+    // marked as open by a single writer: readable as a SWMR reader.
+    Handle fapl = latest_format_access();
+    id = H5Fopen(path.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, fapl.id());
+  }
+  return {check(id, path + ": not a readable HDF5 run file"), H5Fclose};
+}
+
+void start_single_writer_appending(hid_t file) {
+  check_write(H5Fstart_swmr_write(file), file, "cannot start single-writer/multiple-reader appending");
 }
 
 Handle create_group(hid_t parent, const std::string& path) {
   Handle lcpl(H5Pcreate(H5P_LINK_CREATE), H5Pclose);
   H5Pset_create_intermediate_group(lcpl.id(), 1);
-  return {check(H5Gcreate2(parent, path.c_str(), lcpl.id(), H5P_DEFAULT, H5P_DEFAULT), "cannot create group " + path),
+  return {check_write(H5Gcreate2(parent, path.c_str(), lcpl.id(), H5P_DEFAULT, H5P_DEFAULT), parent, "cannot create group " + path),
           H5Gclose};
 }
 
@@ -85,8 +133,8 @@ Handle create_series(hid_t parent, const std::string& name, hid_t type, const st
   H5Pset_chunk(props.id(), int(chunk.size()), chunk.data());
   H5Pset_shuffle(props.id());
   H5Pset_deflate(props.id(), 4);
-  return {check(H5Dcreate2(parent, name.c_str(), type, space.id(), H5P_DEFAULT, props.id(), H5P_DEFAULT),
-                "cannot create dataset " + name),
+  return {check_write(H5Dcreate2(parent, name.c_str(), type, space.id(), H5P_DEFAULT, props.id(), H5P_DEFAULT), parent,
+                      "cannot create dataset " + name),
           H5Dclose};
 }
 
@@ -99,11 +147,11 @@ void append_rows(hid_t dataset, hid_t type, hsize_t rows, const void* data) {
   start[0] = dims[0];
   count[0] = rows;
   dims[0] += rows;
-  check(H5Dset_extent(dataset, dims.data()), "cannot extend dataset", 0);
+  check_write(H5Dset_extent(dataset, dims.data()), dataset, "cannot extend a dataset");
   Handle file_space(H5Dget_space(dataset), H5Sclose);
   H5Sselect_hyperslab(file_space.id(), H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr);
   Handle mem_space(H5Screate_simple(int(count.size()), count.data(), nullptr), H5Sclose);
-  check(H5Dwrite(dataset, type, mem_space.id(), file_space.id(), H5P_DEFAULT, data), "cannot write row", 0);
+  check_write(H5Dwrite(dataset, type, mem_space.id(), file_space.id(), H5P_DEFAULT, data), dataset, "cannot write a row");
 }
 
 Handle create_fixed(hid_t parent, const std::string& name, hid_t type, const std::vector<hsize_t>& dims,
@@ -119,15 +167,15 @@ Handle create_fixed(hid_t parent, const std::string& name, hid_t type, const std
     H5Pset_shuffle(props.id());
     H5Pset_deflate(props.id(), 4);
   }
-  Handle d(check(H5Dcreate2(parent, name.c_str(), type, space.id(), H5P_DEFAULT, props.id(), H5P_DEFAULT),
-                 "cannot create dataset " + name),
+  Handle d(check_write(H5Dcreate2(parent, name.c_str(), type, space.id(), H5P_DEFAULT, props.id(), H5P_DEFAULT), parent,
+                       "cannot create dataset " + name),
            H5Dclose);
   if (nonempty && data) write_full(d.id(), type, data);
   return d;
 }
 
 void write_full(hid_t dataset, hid_t type, const void* data) {
-  check(H5Dwrite(dataset, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "cannot write dataset", 0);
+  check_write(H5Dwrite(dataset, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), dataset, "cannot write a dataset");
 }
 
 namespace {
@@ -142,20 +190,20 @@ void set_attribute(hid_t object, const std::string& name, const std::string& val
   H5Tset_size(type.id(), std::max<std::size_t>(1, value.size()));
   H5Tset_strpad(type.id(), H5T_STR_NULLPAD);
   Handle space(H5Screate(H5S_SCALAR), H5Sclose);
-  Handle a(check(H5Acreate2(object, name.c_str(), type.id(), space.id(), H5P_DEFAULT, H5P_DEFAULT),
+  Handle a(check_write(H5Acreate2(object, name.c_str(), type.id(), space.id(), H5P_DEFAULT, H5P_DEFAULT), object,
                  "cannot create attribute " + name),
            H5Aclose);
-  check(H5Awrite(a.id(), type.id(), value.empty() ? "" : value.data()), "cannot write attribute " + name, 0);
+  check_write(H5Awrite(a.id(), type.id(), value.empty() ? "" : value.data()), object, "cannot write attribute " + name);
 }
 
 template <typename T>
 static void set_scalar(hid_t object, const std::string& name, hid_t type, T value) {
   replace_attribute(object, name);
   Handle space(H5Screate(H5S_SCALAR), H5Sclose);
-  Handle a(check(H5Acreate2(object, name.c_str(), type, space.id(), H5P_DEFAULT, H5P_DEFAULT),
+  Handle a(check_write(H5Acreate2(object, name.c_str(), type, space.id(), H5P_DEFAULT, H5P_DEFAULT), object,
                  "cannot create attribute " + name),
            H5Aclose);
-  check(H5Awrite(a.id(), type, &value), "cannot write attribute " + name, 0);
+  check_write(H5Awrite(a.id(), type, &value), object, "cannot write attribute " + name);
 }
 
 void set_attribute(hid_t object, const std::string& name, double value) {
@@ -168,10 +216,10 @@ void set_attribute(hid_t object, const std::string& name, const std::vector<int>
   replace_attribute(object, name);
   const hsize_t n = value.size();
   Handle space(H5Screate_simple(1, &n, nullptr), H5Sclose);
-  Handle a(check(H5Acreate2(object, name.c_str(), H5T_NATIVE_INT, space.id(), H5P_DEFAULT, H5P_DEFAULT),
+  Handle a(check_write(H5Acreate2(object, name.c_str(), H5T_NATIVE_INT, space.id(), H5P_DEFAULT, H5P_DEFAULT), object,
                  "cannot create attribute " + name),
            H5Aclose);
-  check(H5Awrite(a.id(), H5T_NATIVE_INT, value.data()), "cannot write attribute " + name, 0);
+  check_write(H5Awrite(a.id(), H5T_NATIVE_INT, value.data()), object, "cannot write attribute " + name);
 }
 
 bool has_attribute(hid_t object, const std::string& name) { return H5Aexists(object, name.c_str()) > 0; }
@@ -227,7 +275,7 @@ void read_rows(hid_t dataset, hid_t type, hsize_t row, hsize_t count, void* out)
   check(H5Dread(dataset, type, mem_space.id(), file_space.id(), H5P_DEFAULT, out), "cannot read rows", 0);
 }
 
-void flush(hid_t file) { H5Fflush(file, H5F_SCOPE_GLOBAL); }
+void flush(hid_t file) { check_write(H5Fflush(file, H5F_SCOPE_GLOBAL), file, "cannot flush to the file"); }
 
 }  // namespace capsim::h5
 

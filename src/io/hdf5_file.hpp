@@ -1,6 +1,7 @@
 #pragma once
 // Thin RAII layer over the HDF5 C API: files, groups, extendable chunked
-// datasets (compressed), attributes. Errors become capsim::Error.
+// datasets (compressed), attributes. Read errors become capsim::Error, write
+// errors capsim::IoError naming the file and HDF5's reason.
 #include <hdf5.h>
 
 #include <cstdint>
@@ -26,8 +27,15 @@ class Handle {
   herr_t (*close_)(hid_t) = nullptr;
 };
 
+// Files are written in HDF5 1.10's format, which single-writer appending needs.
 Handle create_file(const std::string& path);
+// Also opens a file that a running or killed run still marks as being appended to.
 Handle open_file_readonly(const std::string& path);
+// From here on the file only grows by appended rows and rewritten data, in an
+// order that keeps it consistent on disk at every instant (HDF5 SWMR): a
+// SIGKILL or power loss leaves a file that reads back up to its last flush.
+// No group, dataset or attribute may be created or changed after this.
+void start_single_writer_appending(hid_t file);
 Handle create_group(hid_t parent, const std::string& path);  // creates intermediate groups
 Handle open_group(hid_t parent, const std::string& path);
 Handle open_dataset(hid_t parent, const std::string& path);

@@ -4,6 +4,7 @@
 
 #include "capsim/version.hpp"
 #include "common/error.hpp"
+#include "io/durable_file.hpp"
 #include "io/run_file_layout.hpp"
 
 namespace capsim {
@@ -94,7 +95,7 @@ void write_parameters(hid_t group, const Simulation& sim, const RunMetadata& met
 }  // namespace
 
 RunFileWriter::RunFileWriter(const std::string& path, const Simulation& sim, const RunMetadata& meta)
-    : file_(h5::create_file(path)) {
+    : path_(path), file_(h5::create_file(path)) {
   const hid_t f = file_.id();
   {
     h5::Handle h5md = h5::create_group(f, "/h5md");
@@ -217,16 +218,67 @@ void RunFileWriter::note_restart(std::int64_t from_step, std::int64_t restarts) 
   flush();
 }
 
-void RunFileWriter::mark_last_good(std::int64_t step, double time) {
-  h5::set_attribute(parameters_.id(), "last_good_step", step);
-  h5::set_attribute(parameters_.id(), "last_good_time_s", time);
-  h5::set_attribute(parameters_.id(), "final_frame", std::string("last good state before the failure"));
+void RunFileWriter::mark_last_good(std::int64_t step, double time) { last_good_ = {{step, time}}; }
+
+void RunFileWriter::start_appending() {
   flush();
+  h5::start_single_writer_appending(file_.id());
 }
 
-void RunFileWriter::set_status(const std::string& status) {
-  h5::set_attribute(parameters_.id(), "status", status);
+void RunFileWriter::move_to(const std::string& path) {
   flush();
+  rename_durably(path_, path);
+  path_ = path;
+}
+
+void RunFileWriter::close() {
+  particle_elements_.clear();
+  observables_.clear();
+  break_step_ = h5::Handle();
+  break_time_ = h5::Handle();
+  parameters_ = h5::Handle();
+  exit_step_ = h5::Handle();
+  exit_time_ = h5::Handle();
+  exit_offset_ = h5::Handle();
+  file_ = h5::Handle();
+}
+
+void RunFileWriter::finish(const std::string& status, const std::function<nlohmann::json(hid_t)>& add_analysis,
+                           const std::function<void(const nlohmann::json&)>& before_commit) {
+  flush();
+  close();
+  const std::filesystem::path copy = path_.string() + ".final";
+  std::error_code ec;
+  std::filesystem::copy_file(path_, copy, std::filesystem::copy_options::overwrite_existing, ec);
+  if (ec) throw IoError(copy.string() + ": cannot copy " + path_.string() + " (" + ec.message() + ")");
+  nlohmann::json result;
+  {
+    h5::Handle f = h5::open_file_readwrite(copy.string());
+    h5::Handle params = h5::open_group(f.id(), layout::kParameters);
+    h5::set_attribute(params.id(), "status", status);
+    for (const LastGood& g : last_good_) {
+      h5::set_attribute(params.id(), "last_good_step", g.step);
+      h5::set_attribute(params.id(), "last_good_time_s", g.time);
+      h5::set_attribute(params.id(), "final_frame", std::string("last good state before the failure"));
+    }
+    result = add_analysis(f.id());
+    h5::flush(f.id());
+  }
+  sync_path(copy);
+  try {
+    before_commit(result);
+  } catch (const IoError& e) {
+    // The summary could not be written: run.h5 still says how the run ended.
+    {
+      h5::Handle f = h5::open_file_readwrite(copy.string());
+      h5::Handle params = h5::open_group(f.id(), layout::kParameters);
+      h5::set_attribute(params.id(), "status", "failed: I/O: " + std::string(e.what()) + " (the run itself " + status + ")");
+    }
+    sync_path(copy);
+    rename_durably(copy, path_);
+    throw;
+  }
+  rename_durably(copy, path_);
 }
 
 void RunFileWriter::flush() { h5::flush(file_.id()); }

@@ -2,15 +2,17 @@
 
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 
 #include "common/error.hpp"
+#include "io/durable_file.hpp"
 #include "io/run_file_layout.hpp"
 
 namespace capsim {
 namespace {
 
 // A hyperslab selecting frame f of a [F, N(, 3)] dataset.
-void slab(std::ofstream& out, const std::string& h5, const char* dataset, std::size_t frame, std::size_t frames,
+void slab(std::ostream& out, const std::string& h5, const char* dataset, std::size_t frame, std::size_t frames,
           std::size_t n, int components, const char* number_type, int precision) {
   const std::string dims = std::to_string(n) + (components > 1 ? " " + std::to_string(components) : "");
   const std::string full = std::to_string(frames) + " " + dims;
@@ -26,10 +28,8 @@ void slab(std::ofstream& out, const std::string& h5, const char* dataset, std::s
 
 void write_xdmf(const std::string& path, const std::string& h5_name, std::size_t n,
                 const std::vector<double>& frame_times) {
-  const std::string tmp = path + ".tmp";
+  std::ostringstream out;
   {
-    std::ofstream out(tmp);
-    if (!out) throw Error(path + ": cannot write XDMF file");
     const std::size_t frames = frame_times.size();
     out << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n<Domain>\n"
         << "<Grid Name=\"capsule\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
@@ -63,7 +63,7 @@ void write_xdmf(const std::string& path, const std::string& h5_name, std::size_t
     }
     out << "</Grid>\n</Domain>\n</Xdmf>\n";
   }
-  std::rename(tmp.c_str(), path.c_str());
+  write_file_durably(path, out.str());
 }
 
 }  // namespace capsim
