@@ -52,7 +52,8 @@ FINE_FACTOR = 3 ** (1 / 3)  # fine-3x: 3 x the particles of the mode's base reso
 def run_case(case, args):
     name, scene = case[0], case[1]
     out = os.path.join(args.out, name)
-    cmd = [args.capsim, "run", os.path.join(ROOT, scene), "-o", out, "--threads", str(args.threads), "--quiet"]
+    cmd = [args.capsim, "run", os.path.join(ROOT, scene), "-o", out, "--threads", str(args.threads), "--quiet",
+           "--overwrite"]
     if args.quick:
         spacing = QUICK_SPACING / FINE_FACTOR if name == "fine-3x" else QUICK_SPACING
         cmd += ["--set", "lattice.spacing=%.6g" % spacing]

@@ -36,7 +36,7 @@ def run(capsim, name, threads, out, end, reuse=False):
     d = os.path.join(out, name)
     done = os.path.exists(os.path.join(d, "summary.json"))
     sets = ["run.end_displacement=%g" % end, "output.frame_interval=1e-3"] + VARIANTS[name]
-    cmd = [capsim, "run", SCENE, "-o", d, "--threads", str(threads), "--quiet"]
+    cmd = [capsim, "run", SCENE, "-o", d, "--threads", str(threads), "--quiet", "--overwrite"]
     for s in sets:
         cmd += ["--set", s]
     if not (reuse and done):

@@ -29,6 +29,16 @@ add_test(NAME xdmf_consistency COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_D
 add_test(NAME restart_kill COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/restart_kill_test.py
                                    $<TARGET_FILE:capsim>)
 
+# SIGKILL at 48 moments inside and between file writes (strace injects it at the N-th system call): every
+# restart ends bit for bit in the uninterrupted state.
+add_test(NAME crash_consistency COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/crash_consistency_test.py
+                                        $<TARGET_FILE:capsim>)
+set_tests_properties(crash_consistency PROPERTIES TIMEOUT 900 LABELS "slow")
+
+# The output-folder contract: refusals, the lock, --overwrite, unwritable files (exit 3).
+add_test(NAME output_folder COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/output_folder_test.py
+                                    $<TARGET_FILE:capsim>)
+
 # The paper stage end to end at the reduced resolution (all figures, tables, report).
 add_test(NAME paper_quick COMMAND make -C ${PROJECT_SOURCE_DIR}/paper QUICK=1 CAPSIM=$<TARGET_FILE:capsim> -j2 all)
 set_tests_properties(paper_quick PROPERTIES TIMEOUT 1500)

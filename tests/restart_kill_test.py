@@ -56,7 +56,8 @@ def kill_mid_run(capsim, out):
     proc, ckpt = signal_mid_run(capsim, out, signal.SIGKILL)
     if proc.returncode != -signal.SIGKILL:
         sys.exit("FAIL: the run finished (exit %d) before the kill; lengthen run.max_steps" % proc.returncode)
-    with h5py.File(os.path.join(out, "run.h5"), "r") as f:
+    # A killed run leaves run.h5 marked as open by its single writer (SWMR).
+    with h5py.File(os.path.join(out, "run.h5"), "r", swmr=True) as f:
         status = f["/parameters/capsim"].attrs["status"]
     status = status.decode() if isinstance(status, bytes) else status
     if status != "running":

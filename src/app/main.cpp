@@ -53,7 +53,8 @@ int cmd_run(int argc, char** argv) {
       "set", po::value(&o.overrides)->composing(), "override a key: section.key=value")(
       "output,o", po::value(&o.output_dir), "output directory")(
       "restart", po::value(&o.restart_dir), "continue the run in this output directory from its checkpoint")(
-      "threads", po::value(&o.threads), "OpenMP threads")("quiet,q", po::bool_switch(&o.quiet), "no progress output")(
+      "threads", po::value(&o.threads), "OpenMP threads")(
+      "overwrite", po::bool_switch(&o.overwrite), "replace the run that OUTDIR already holds")("quiet,q", po::bool_switch(&o.quiet), "no progress output")(
       "crash-after-steps", po::value(&o.crash_after_steps), "tests only: exit abruptly after this step");
   const po::variables_map vm = parse(argc, argv, opts);
   if (vm.count("threads") && o.threads < 1)
@@ -62,6 +63,7 @@ int cmd_run(int argc, char** argv) {
     throw po::error("the option '--output' is required (or --restart OUTDIR to continue a run)");
   if (!o.restart_dir.empty() && vm.count("output"))
     throw Error("--restart OUTDIR writes into OUTDIR: give no -o");
+  if (!o.restart_dir.empty() && o.overwrite) throw Error("--restart continues the run in OUTDIR: give no --overwrite");
   return run_scene(o);
 }
 
@@ -129,6 +131,9 @@ int main(int argc, char** argv) {
   } catch (const po::error& e) {
     std::fprintf(stderr, "capsim %s: %s\n%s", cmd.c_str(), e.what(), kUsage);
     return 2;
+  } catch (const IoError& e) {
+    std::fprintf(stderr, "capsim: error: %s\n", e.what());
+    return 3;
   } catch (const Error& e) {
     std::fprintf(stderr, "capsim: error: %s\n", e.what());
     return 2;

@@ -17,9 +17,12 @@
 #include "app/stop_signal.hpp"
 #include "capsim/version.hpp"
 #include "common/error.hpp"
+#include "common/exit_status.hpp"
 #include "io/checkpoint.hpp"
 #include "io/csv_writer.hpp"
+#include "io/durable_file.hpp"
 #include "io/hdf5_file.hpp"
+#include "io/output_folder.hpp"
 #include "io/run_analysis_io.hpp"
 #include "io/run_file_layout.hpp"
 #include "io/run_file_writer.hpp"
@@ -44,7 +47,9 @@ class RunOutputs {
         summary_(sim.bonds().size(), sim.particles().fluid.size() > 0), exits_(sim.particles().size()),
         frame_interval_(sim.config().output.frame_interval),
         observable_interval_(sim.config().output.observable_interval),
-        checkpoint_interval_(sim.config().output.checkpoint_every()) {}
+        checkpoint_interval_(sim.config().output.checkpoint_every()) {
+    h5_.start_appending();
+  }
 
   // Restart: run.h5 and observables.csv keep what was written up to the
   // checkpoint; the schedule and the summary go on from where it stood.
@@ -56,7 +61,6 @@ class RunOutputs {
         observable_interval_(sim.config().output.observable_interval),
         checkpoint_interval_(sim.config().output.checkpoint_every()) {
     frame_times_ = h5_.copy_history((dir / "run.h5").string(), from.state.step);
-    fs::rename(dir / "run.h5.restart", dir / "run.h5");
     const RunProgress& g = from.progress;
     next_observable_ = g.next_observable;
     next_frame_ = g.next_frame;
@@ -66,6 +70,8 @@ class RunOutputs {
     wall_before_ = g.wall_seconds;
     restarts_ = g.restarts + 1;
     h5_.note_restart(from.state.step, restarts_);
+    h5_.start_appending();
+    h5_.move_to((dir / "run.h5").string());  // the old run.h5 stays whole until this rename
     write_xdmf((dir_ / "run.xdmf").string(), "run.h5", sim.particles().size(), frame_times_);
     sim.save_state(last_good_);
   }
@@ -128,10 +134,8 @@ class RunOutputs {
   }
   void finish(const Simulation& sim, const std::string& status, const std::optional<BlowUpReport>& failure,
               int threads) {
-    h5_.set_status(status);
     h5_.write_fluid_exits(exits_.exits());
     auto j = summary_.to_json(sim, wall_seconds(), threads, status);
-    j.update(analyze_open_run_file(h5_.file_id()));  // fracture and release analysis from run.h5
     j["restarts"] = restarts_;
     if (failure) {
       const BlowUpReport& r = *failure;
@@ -142,7 +146,14 @@ class RunOutputs {
                       {"last_good_step", sim.step_count()}, {"last_good_time_s", sim.time()}};
       j["final_frame"] = "last good state before the failure";
     }
-    std::ofstream(dir_ / "summary.json") << j.dump(2) << "\n";
+    // The fracture and release analysis from run.h5, written into it with the
+    // status; summary.json is in place before run.h5 says how the run ended.
+    h5_.finish(
+        status, [](hid_t file) { return analyze_open_run_file(file); },
+        [&](const nlohmann::json& analysis) {
+          j.update(analysis);
+          write_file_durably(dir_ / "summary.json", j.dump(2) + "\n");
+        });
   }
   double last_frame_time() const { return frame_times_.empty() ? -1 : frame_times_.back(); }
   double wall_seconds() const {
@@ -155,7 +166,11 @@ class RunOutputs {
     return path.string();
   }
   void checkpoint(const Simulation& sim) {
-    h5_.flush();  // run.h5 on disk holds everything the checkpoint counts as written
+    // run.h5 and observables.csv on the disk hold everything the checkpoint
+    // counts as written, power loss included.
+    h5_.flush();
+    sync_path(dir_ / "run.h5");
+    sync_path(dir_ / "observables.csv");
     Checkpoint c;
     sim.save_state(c.state);
     c.progress = {next_observable_, next_frame_, next_checkpoint_, last_observed_step_, summary_.state(),
@@ -184,12 +199,6 @@ class RunOutputs {
   std::int64_t restarts_ = 0;
 };
 
-void prepare_output_dir(const fs::path& dir) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir)) throw Error(dir.string() + ": cannot create output directory (" + ec.message() + ")");
-}
-
 std::string signal_name(int sig) { return sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : std::to_string(sig); }
 
 void use_threads(int threads) {
@@ -200,7 +209,6 @@ void use_threads(int threads) {
 // The step loop and the end of a run, new or restarted.
 int drive(Simulation& sim, RunOutputs& out, Progress& progress, const RunOptions& options, int threads,
           const fs::path& dir) {
-  install_stop_handlers();
   std::string status;
   std::optional<BlowUpReport> failure;
   int exit_code = 0;
@@ -234,14 +242,27 @@ int drive(Simulation& sim, RunOutputs& out, Progress& progress, const RunOptions
     // The failing state is not written: the last good one becomes the final frame.
     status = std::string("failed: ") + e.what();
     failure = e.report();
-    exit_code = 1;
+    exit_code = exit_status::kNumericalFailure;
     out.write_last_good(sim);
+  } catch (const IoError& e) {
+    status = std::string("failed: I/O: ") + e.what();
+    exit_code = exit_status::kIoFailure;
+  } catch (const std::bad_alloc&) {
+    status = "failed: out of memory";
+    exit_code = exit_status::kOutOfMemory;
   } catch (const Error& e) {
     status = std::string("failed: ") + e.what();
-    exit_code = 1;
+    exit_code = exit_status::kNumericalFailure;
   }
   progress.finish();
-  out.finish(sim, status, failure, threads);
+  try {
+    out.finish(sim, status, failure, threads);
+  } catch (const IoError& e) {
+    // The end could not be written (e.g. the disk is full): exit 3 whatever
+    // the run itself did; the status line below says how it ended.
+    std::fprintf(stderr, "capsim: error: %s\n", e.what());
+    exit_code = exit_status::kIoFailure;
+  }
   std::fprintf(stderr, "capsim: %s (%lld steps, %.1f s wall) -> %s\n", status.c_str(),
                static_cast<long long>(failure ? failure->step : sim.step_count()), out.wall_seconds(),
                dir.string().c_str());
@@ -269,6 +290,7 @@ int restart_run(const RunOptions& options) {
     throw Error("--restart continues a run with the configuration stored in its run.h5: give no scene file and "
                 "no --set");
   if (!fs::is_directory(dir)) throw Error(dir.string() + ": no such run directory to restart");
+  const OutputFolder folder(dir, FolderUse::kRestart);
   const fs::path ckpt_path = dir / kCheckpointFile;
   if (!fs::exists(ckpt_path))
     throw Error(dir.string() + ": no " + kCheckpointFile + " to restart from (not a capsim run directory, or the "
@@ -304,12 +326,14 @@ int restart_run(const RunOptions& options) {
 }  // namespace
 
 int run_scene(const RunOptions& options) {
+  // Before any file is written: a SIGINT while the run starts is a clean stop too.
+  install_stop_handlers();
   if (!options.restart_dir.empty()) return restart_run(options);
   const SceneConfig config = load_scene_file(options.scene, options.overrides);
   const int threads = options.threads > 0 ? options.threads : 1;
   use_threads(threads);
   const fs::path dir(options.output_dir);
-  prepare_output_dir(dir);
+  const OutputFolder folder(dir, options.overwrite ? FolderUse::kOverwrite : FolderUse::kNewRun);
 
   Simulation sim(config);
   RunOutputs out(dir, sim, {options.scene, threads});

@@ -14,11 +14,13 @@ struct RunOptions {
   std::string output_dir = "out";
   int threads = 0;  // 0: 1 for a new run, the checkpoint's count for a restart
   bool quiet = false;
+  bool overwrite = false;              // --overwrite: replace the run OUTDIR already holds
   std::string restart_dir;             // --restart OUTDIR: continue that run from its checkpoint
   std::int64_t crash_after_steps = -1;  // test hook: _exit() after this step, as kill -9 would
 };
 
-// Exit status: 0 completed, 1 the run failed (blow-up, I/O), 128 + signal if interrupted.
+// Exit status (common/exit_status.hpp): 0 completed, 1 numerical failure, 3 I/O failure,
+// 4 out of memory, 128 + signal if interrupted; bad input throws capsim::Error.
 int run_scene(const RunOptions& options);
 
 }  // namespace capsim
