@@ -20,6 +20,7 @@
 #include "common/error.hpp"
 #include "scene/scene.hpp"
 #include "simulation/simulation.hpp"
+#include "sph/tait_eos.hpp"
 #include "test_support.hpp"
 
 using namespace capsim;
@@ -41,18 +42,13 @@ struct Outcome {
   double pe0 = 0;          // J
 };
 
-// sum m u(rho) of the fluid, u = integral of P / rho^2 from rho0 (Tait):
-// u = (B / rho0) [ (x^6 - 1) / 6 + 1 / x - 1 ], x = rho / rho0;  J.
+// sum m u(rho) of the fluid (sph/tait_eos.hpp), J.
 double fluid_internal_energy(const Simulation& sim) {
   const ParticleSystem& p = sim.particles();
-  const double rho0 = sim.config().fluid.rest_density, c0 = sim.config().fluid.sound_speed;
-  const double b = c0 * c0 * rho0 / 7.0;
+  const TaitEOS eos(sim.config().fluid.rest_density, sim.config().fluid.sound_speed);
   double e = 0;
-  for (auto i = p.fluid.begin; i < p.fluid.end; ++i) {
-    if (!p.active[i]) continue;
-    const double x = p.density[i] / rho0;
-    e += p.mass[i] * b / rho0 * ((std::pow(x, 6) - 1.0) / 6.0 + 1.0 / x - 1.0);
-  }
+  for (auto i = p.fluid.begin; i < p.fluid.end; ++i)
+    if (p.active[i]) e += p.mass[i] * eos.specific_internal_energy(p.density[i]);
   return e;
 }
 

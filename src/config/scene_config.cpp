@@ -53,6 +53,14 @@ void read_fluid(KeyReader& r, SceneConfig& c) {
   f.viscosity_b = r.number("fluid.viscosity_b", 0.01, "1", Range::positive(), "b of Eq. 4 (singularity guard).");
   f.alpha = r.optional_number("fluid.alpha", "1", Range::non_negative(), "8 nu / (h c0) (Eq. 5)",
                               "Artificial viscosity alpha of Eq. 4.");
+  f.particle_mass = r.optional_number("fluid.particle_mass", "kg", Range::positive(),
+                                      "the mass that gives rho0 in the bulk lattice",
+                                      "Mass of an SPH particle. A larger mass (the paper's Table 1 gives "
+                                      "2.7e-15 kg) starts the core compressed (DEVIATIONS.md D2).");
+  f.density_kernel = r.choice<DensityKernel>(
+      "fluid.density_kernel", DensityKernel::Lucy, {{"lucy", DensityKernel::Lucy}, {"quadric", DensityKernel::Quadric}},
+      "Kernel of the density sum: Lucy, as the forces, or the quadric kernel of LAMMPS's sph/rhosum "
+      "(forces stay Lucy; for runs compared with LAMMPS).");
 }
 
 void read_shell(KeyReader& r, SceneConfig& c) {
@@ -81,9 +89,14 @@ void read_repulsion(KeyReader& r, SceneConfig& c) {
                            "Repulsion radius sigma / dL; the force is zero for r >= sigma.");
   p.exponent_a = r.number("repulsion.exponent_a", 12, "1", Range::positive(), "Exponent a of Eq. 12.");
   p.exponent_b = r.number("repulsion.exponent_b", 6, "1", Range::non_negative(), "Exponent b of Eq. 12 (a > b).");
+  c.coupling.virtual_particles = r.boolean(
+      "coupling.virtual_particles", true,
+      "Shell and plate particles within h of a fluid particle act as virtual fluid particles: they count in "
+      "its density and take the pressure force P_i/rho_i^2 (energy-consistent, DEVIATIONS.md D8); false: "
+      "the fluid meets the solid through Eq. 12 alone, as a LAMMPS export runs it.");
   c.coupling.no_slip = r.boolean("coupling.no_slip", true,
-                                 "Solid particles act as virtual fluid particles for the fluid near them "
-                                 "(density, pressure and no-slip viscosity); false: repulsion only.");
+                                 "The virtual particles also carry the artificial viscosity with the solid's "
+                                 "velocity (no slip); false: free slip. No effect without virtual particles.");
 }
 
 void read_plates(KeyReader& r, SceneConfig& c) {

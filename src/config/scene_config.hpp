@@ -30,6 +30,9 @@ struct LatticeParams {
   double spacing = 1.07e-6;  // m, dL: simple-cubic lattice of shell and fluid sites
 };
 
+// Kernel of the SPH density sum: Lucy (as the forces), or LAMMPS sph/rhosum's quadric.
+enum class DensityKernel { Lucy, Quadric };
+
 struct FluidParams {
   bool enabled = true;
   double rest_density = 900.0;       // kg/m^3, rho0
@@ -38,6 +41,8 @@ struct FluidParams {
   double support_ratio = 1.1;        // h / dL, h = Lucy kernel support radius
   double viscosity_b = 0.01;         // -, b of Eq. 4
   std::optional<double> alpha;       // -, artificial viscosity; default 8 nu / (h c0) (Eq. 5)
+  std::optional<double> particle_mass;  // kg; default: the mass that gives rho0 in the bulk lattice
+  DensityKernel density_kernel = DensityKernel::Lucy;  // kernel of the density sum (forces: Lucy)
 };
 
 struct ShellParams {
@@ -59,7 +64,8 @@ struct RepulsionParams {
 };
 
 struct CouplingParams {
-  bool no_slip = true;  // -, solids act as virtual fluid particles (density, pressure, viscosity)
+  bool virtual_particles = true;  // -, solids near the fluid act as virtual fluid particles (density, pressure)
+  bool no_slip = true;            // -, ... and carry the artificial viscosity with the solid's velocity
 };
 
 enum class PlateModel { Particles, Wall };

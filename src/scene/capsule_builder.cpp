@@ -6,6 +6,7 @@
 #include "scene/overlap_check.hpp"
 #include "scene/scene.hpp"
 #include "sph/lucy_kernel.hpp"
+#include "sph/quadric_kernel.hpp"
 
 namespace capsim {
 namespace {
@@ -95,16 +96,21 @@ void add_plate(const SceneConfig& c, Kind kind, double contact_z, double outward
         p.add(kind, Vec3(ix * dl - half, iy * dl - half, contact_z + outward * layer * dl), m);
 }
 
-}  // namespace
-
-double lattice_kernel_sum(double spacing, double support) {
-  const LucyKernel w(support);
-  const int n = static_cast<int>(std::ceil(support / spacing));
+template <typename Kernel>
+double lattice_sum(double spacing, const Kernel& w) {
+  const int n = static_cast<int>(std::ceil(w.support() / spacing));
   double sum = 0;
   for (int i = -n; i <= n; ++i)
     for (int j = -n; j <= n; ++j)
       for (int k = -n; k <= n; ++k) sum += w.value(spacing * std::sqrt(double(i * i + j * j + k * k)));
   return sum;
+}
+
+}  // namespace
+
+double lattice_kernel_sum(double spacing, double support, DensityKernel kernel) {
+  if (kernel == DensityKernel::Quadric) return lattice_sum(spacing, QuadricKernel(support));
+  return lattice_sum(spacing, LucyKernel(support));
 }
 
 Scene build_scene(const SceneConfig& c) {
@@ -115,7 +121,9 @@ Scene build_scene(const SceneConfig& c) {
   else cut_sites(c, shell, fluid);
   if (!box && shell.empty()) throw Error("scene: the lattice has no shell sites; reduce lattice.spacing");
   const double dl = c.lattice.spacing;
-  s.fluid_particle_mass = c.fluid.rest_density / lattice_kernel_sum(dl, c.support_radius());
+  s.fluid_particle_mass = c.fluid.particle_mass
+                              ? *c.fluid.particle_mass
+                              : c.fluid.rest_density / lattice_kernel_sum(dl, c.support_radius(), c.fluid.density_kernel);
 
   auto& p = s.particles;
   const std::size_t plate_side = 2 * static_cast<std::size_t>(std::floor(0.5 * c.plates.width / dl)) + 1;

@@ -26,6 +26,6 @@ struct Scene {
 Scene build_scene(const SceneConfig& config);
 
 // Sum of W over a simple-cubic lattice around one site (self included), 1/m^3.
-double lattice_kernel_sum(double spacing, double support);
+double lattice_kernel_sum(double spacing, double support, DensityKernel kernel = DensityKernel::Lucy);
 
 }  // namespace capsim

@@ -29,7 +29,8 @@ double body_height(const ParticleSystem& p) {
 }
 
 SphParams sph_params(const SceneConfig& c, double fluid_mass) {
-  return {c.support_radius(), c.fluid.rest_density, c.fluid.sound_speed, c.alpha(), c.fluid.viscosity_b, fluid_mass};
+  return {c.support_radius(), c.fluid.rest_density, c.fluid.sound_speed, c.alpha(),     c.fluid.viscosity_b,
+          fluid_mass,         c.fluid.density_kernel, c.coupling.virtual_particles};
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "sph/sph_fluid.hpp"
 
+#include "sph/quadric_kernel.hpp"
+
 namespace capsim {
 
 SphFluid::SphFluid(const SphParams& params, int threads)
@@ -10,11 +12,18 @@ SphFluid::SphFluid(const SphParams& params, int threads)
       threads_(threads) {}
 
 void SphFluid::compute_density(const ForceContext& ctx) {
+  if (params_.density_kernel == DensityKernel::Quadric) sum_density(ctx, QuadricKernel(kernel_.support()));
+  else sum_density(ctx, kernel_);
+}
+
+template <typename Kernel>
+void SphFluid::sum_density(const ForceContext& ctx, const Kernel& kernel) {
   ParticleSystem& p = ctx.particles;
   const PairList& ff = ctx.neighbors.fluid_fluid();
   const PairList& fs = ctx.neighbors.fluid_solid();
-  const double h_sq = kernel_.support() * kernel_.support();
+  const double h_sq = kernel.support() * kernel.support();
   const double m = params_.fluid_mass;
+  const bool virtual_particles = fs.enabled && params_.virtual_particles;
   const IndexRange fluid = p.fluid;
   if (!density_buffers_.bound_to(p.density)) density_buffers_.bind(threads_, p.density, 0.0);
 #pragma omp parallel
@@ -28,19 +37,19 @@ void SphFluid::compute_density(const ForceContext& ctx) {
       const auto i = fluid.begin + static_cast<std::uint32_t>(k);
       if (!p.active[i]) continue;
       const Vec3 xi = p.position[i];
-      double rho_i = m * kernel_.value(0.0);
+      double rho_i = m * kernel.value(0.0);
       for (std::uint32_t n = ff.begin(i); n < ff.end(i); ++n) {
         const std::uint32_t j = ff.neighbor[n];
         const double r_sq = (xi - p.position[j]).squaredNorm();
         if (r_sq >= h_sq) continue;
-        const double w = m * kernel_.value(std::sqrt(r_sq));
+        const double w = m * kernel.value(std::sqrt(r_sq));
         rho_i += w;
         buf[j] += w;
       }
-      if (fs.enabled)
+      if (virtual_particles)
         for (std::uint32_t n = fs.begin(i); n < fs.end(i); ++n) {
           const double r_sq = (xi - p.position[fs.neighbor[n]]).squaredNorm();
-          if (r_sq < h_sq) rho_i += m * kernel_.value(std::sqrt(r_sq));
+          if (r_sq < h_sq) rho_i += m * kernel.value(std::sqrt(r_sq));
         }
       buf[i] += rho_i;
     }

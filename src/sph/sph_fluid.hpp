@@ -10,6 +10,7 @@
 #include "forces/force_accumulator.hpp"
 #include "forces/force_context.hpp"
 #include "sph/artificial_viscosity.hpp"
+#include "config/scene_config.hpp"
 #include "sph/lucy_kernel.hpp"
 #include "sph/tait_eos.hpp"
 
@@ -22,6 +23,8 @@ struct SphParams {
   double alpha;         // -
   double viscosity_b;   // -
   double fluid_mass;    // kg, also the mass of a virtual particle
+  DensityKernel density_kernel = DensityKernel::Lucy;
+  bool virtual_particles = true;  // solids within h count in the density sum
 };
 
 class SphFluid {
@@ -34,11 +37,14 @@ class SphFluid {
   void add_fluid_forces(const ForceContext& ctx, ForceAccumulator& acc) const;
 
   const LucyKernel& kernel() const { return kernel_; }
+  bool virtual_particles() const { return params_.virtual_particles; }
   const TaitEOS& eos() const { return eos_; }
   const ArtificialViscosity& viscosity() const { return visc_; }
   double fluid_mass() const { return params_.fluid_mass; }
 
  private:
+  template <typename Kernel>
+  void sum_density(const ForceContext& ctx, const Kernel& w);
   SphParams params_;
   LucyKernel kernel_;
   TaitEOS eos_;
