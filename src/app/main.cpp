@@ -91,6 +91,7 @@ int cmd_export_lammps(int argc, char** argv) {
       "output,o", po::value(&dir)->required(), "output directory");
   parse(argc, argv, opts);
   const LammpsExport e = export_lammps(load_scene_file(scene, sets), dir);
+  for (const std::string& w : e.warnings) std::fprintf(stderr, "capsim export-lammps: warning: not exported: %s\n", w.c_str());
   std::printf("wrote %s and %s (%zu bond types); run: cd %s && lmp -in in.capsule [-var steps N] (default %ld)\n",
               e.data_file.c_str(), e.input_file.c_str(), e.bond_types, dir.c_str(), e.default_steps);
   return 0;

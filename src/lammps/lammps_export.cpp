@@ -95,13 +95,32 @@ void write_pair_styles(std::FILE* f, const SceneConfig& c, bool sph) {
   std::fprintf(f, "pair_modify shift no\n");
 }
 
+// What of capsim's physics this scene uses and the LAMMPS run will not have.
+std::vector<std::string> dropped_physics(const SceneConfig& c, bool sph) {
+  std::vector<std::string> d;
+  if (sph && c.coupling.virtual_particles)
+    d.push_back("capsim's virtual particles (solids in the fluid's density and pressure, no-slip): LAMMPS couples "
+                "fluid and solids by Eq. 12 alone; set coupling.virtual_particles=false for the same physics");
+  if (sph && c.fluid.density_kernel != DensityKernel::Quadric)
+    d.push_back("the Lucy density sum: LAMMPS's sph/rhosum sums with the quadric kernel, so the exported fluid "
+                "does not start at rest density; set fluid.density_kernel=quadric for the same start");
+  if (c.integrator.mode == TimestepMode::Adaptive)
+    d.push_back("the adaptive timestep: LAMMPS runs the fixed integrator.dt");
+  return d;
+}
+
 void write_input(const SceneConfig& c, const Scene& s, const std::string& path, const std::string& data_name,
                  const std::vector<double>& r0_of_type, long steps) {
   std::FILE* f = std::fopen(path.c_str(), "w");
-  if (!f) throw Error(path + ": cannot write");
+  if (!f) throw IoError(path + ": cannot write");
   const bool sph = s.particles.fluid.size() > 0;
   std::fprintf(f, "# capsim export-lammps: %s\n# Run: lmp -in %s [-var steps N]\n", c.name.c_str(),
                fs::path(path).filename().c_str());
+  std::fprintf(f, "# Carried: harmonic shell bonds with bond/break, Eq. 12 repulsion%s, fixed dt, plate at constant "
+                  "speed.\n", sph ? ", SPH fluid (sph/rhosum quadric density, sph/taitwater Lucy forces)" : "");
+  const std::vector<std::string> dropped = dropped_physics(c, sph);
+  if (dropped.empty()) std::fprintf(f, "# Dropped: nothing this scene uses.\n");
+  for (const std::string& d : dropped) std::fprintf(f, "# Dropped: %s.\n", d.c_str());
   std::fprintf(f, "units si\ndimension 3\nboundary f f f\natom_style %s\n", sph ? "hybrid bond sph" : "bond");
   std::fprintf(f, "atom_modify map array\nread_data %s\nvariable steps index %ld\n", data_name.c_str(), steps);
   write_pair_styles(f, c, sph);
@@ -145,6 +164,7 @@ LammpsExport export_lammps(const SceneConfig& c, const std::string& directory) {
   out.default_steps = std::lround(travel / c.plates.speed / c.integrator.dt);
   write_data(s, c, out.data_file, types);
   write_input(c, s, out.input_file, "capsule.data", r0_of_type, out.default_steps);
+  out.warnings = dropped_physics(c, s.particles.fluid.size() > 0);
   return out;
 }
 

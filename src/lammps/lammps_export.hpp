@@ -11,7 +11,13 @@
 //                     fix move at the plate speed (displacement drive only)
 //   dt             -> the scene's fixed dt (integrator.dt)
 // Thermo prints step, time and the z force on the upper plate (N).
+// Not carried (stated in in.capsule's header, and warned about where the
+// scene uses it): capsim's virtual particles (a fluid scene must set
+// coupling.virtual_particles = false to run the same physics), a Lucy density
+// sum (sph/rhosum sums with the quadric kernel: fluid.density_kernel =
+// quadric), the adaptive dt, the blow-up guard.
 #include <string>
+#include <vector>
 
 #include "config/scene_config.hpp"
 
@@ -22,6 +28,7 @@ struct LammpsExport {
   std::string input_file;   // path written
   std::size_t bond_types = 0;
   long default_steps = 0;   // steps to reach run.end_displacement at the plate speed
+  std::vector<std::string> warnings;  // physics of the scene that the LAMMPS run will not have
 };
 
 // Throws capsim::Error for scenes LAMMPS cannot mirror (force drive, walls).
