@@ -128,8 +128,10 @@ TEST(HardCases, ThreeTimesThePaperParticleCountStartsStably) {
 
 TEST(HardCases, FluidJettingOutLeavesTheDomainAsReleased) {
   // Coarse, 2 m/s. No particle is lost from the books, each one that left
-  // counts as released, and the run never stops for it.
-  Simulation sim(load_scene_file(scene_path("jet-escape"), test::coarse({"plates.speed=2"})));
+  // counts as released, and the run never stops for it. The domain is
+  // 1.15 R_out here (1.3 in the scene): with the energy-consistent coupling
+  // (D8) no coarse fluid particle got past 1.3 R_out by 80 %.
+  Simulation sim(load_scene_file(scene_path("jet-escape"), test::coarse({"plates.speed=2", "run.domain_factor=1.15"})));
   double mass0 = 0;
   for (auto i = sim.particles().fluid.begin; i < sim.particles().fluid.end; ++i) mass0 += sim.particles().mass[i];
   const Outcome o = run_case(sim, 200000);
