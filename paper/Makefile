@@ -8,6 +8,8 @@
 #   make -C paper claim-C4                 one claim of the report (its runs only)
 #   make -C paper release                  the liquid-release figure
 #   make -C paper analyze                  re-run the fracture/release analysis of the existing runs
+#   make -C paper readings                 every claim under every reading of paper/readings.tsv
+#                                          (READINGS="a b": only those readings)
 #   make -C paper CAPSIM=/abs/path/capsim  another binary (render needs one
 #                                          with the `render` subcommand)
 #
@@ -61,7 +63,7 @@ ARGS = --runs $(RUNDIR) --mode $(MODE) --ref $(REF)
 FIGS   := fig3 fig4 fig5 fig6 fig7 fig8
 TABLES := table1 table2
 
-.PHONY: all runs $(FIGS) $(TABLES) claims report clean clean-runs help check-capsim
+.PHONY: all runs $(FIGS) $(TABLES) claims report clean clean-runs help check-capsim readings
 .DELETE_ON_ERROR:
 
 all: $(FIGS) $(TABLES) report
@@ -165,6 +167,28 @@ REPORT_INPUTS += $(FIGDIR)/release.png
 report: $(REPORT).md
 $(REPORT).md $(REPORT).html &: $(SCRIPTS)/report.py $(COMMON) $(CLAIMDATA) $(REPORT_INPUTS) $(ALLSUMM) DEVIATIONS.md
 	$(PY) $(SCRIPTS)/report.py $(ARGS) --capsim $(CAPSIM) --figdir $(FIGDIR) --out $(REPORT)
+
+# ------------------------------------------------------------ readings
+# Which reading of the paper's gaps reproduces it (paper/readings.tsv,
+# scripts/readings.py): the validation capsule, the r_max = 1.03 capsule and
+# the empty shell under each reading, every claim, each reading's cost.
+READING_SUMM := $(shell READINGS='$(READINGS)' $(PYTHON) -B -c "import sys; sys.path.insert(0, '$(SCRIPTS)'); import readings; print(' '.join(readings.run_targets('$(RUNDIR)')))")
+READING_DEPS := $(SCRIPTS)/readings.py $(SCRIPTS)/reading_run.py readings.tsv
+# READINGS="plate-1 c0-1100-plate-1": only those (and the readings whose empty shell they use).
+export READINGS
+
+readings: $(FIGDIR)/readings.md
+
+$(FIGDIR)/readings.md $(FIGDIR)/readings.tsv &: $(READING_SUMM) $(READING_DEPS) $(SCRIPTS)/claims.py $(COMMON) $(CLAIMDATA)
+	$(PY) $(SCRIPTS)/readings.py $(ARGS) --out $(FIGDIR)/readings
+
+# The literal reading is the paper stage's own run.
+$(RUNDIR)/readings/literal/%/summary.json: $(RUNDIR)/%/summary.json $(READING_DEPS)
+	@$(PY) $(SCRIPTS)/reading_run.py $(CAPSIM) $(RUNDIR) literal/$* $(THREADS)
+
+$(RUNDIR)/readings/%/summary.json: $(READING_DEPS) $(RUNDIR)/.run-options
+	@echo "reading run $* ($(MODE)) ..."
+	@$(PY) $(SCRIPTS)/reading_run.py $(CAPSIM) $(RUNDIR) $* $(THREADS) $(RUN_SETS)
 
 # --------------------------------------------------------------- clean
 clean:

@@ -1,0 +1,47 @@
+#!/usr/bin/python3
+"""One run of the readings study: RUNDIR/readings/READING/NAME from
+scenes/NAME.ini with READING's overrides (paper/readings.tsv). Written to
+NAME.tmp and moved into place only when complete, like the paper stage's
+runs. The literal reading links to the paper stage's own run instead.
+
+usage: reading_run.py CAPSIM RUNDIR READING/NAME THREADS [RUN_SETS...]
+"""
+import os
+import shlex
+import shutil
+import subprocess
+import sys
+
+import readings as rd
+
+
+def main():
+    capsim, rundir, stem, threads = sys.argv[1:5]
+    run_sets = sys.argv[5:]
+    reading, name = stem.split("/")
+    r = rd.reading(reading)
+    out = os.path.join(rundir, "readings", reading, name)
+    os.makedirs(os.path.dirname(out), exist_ok=True)
+    if reading == "literal":
+        if os.path.islink(out) or os.path.exists(out):
+            os.remove(out) if os.path.islink(out) else shutil.rmtree(out)
+        os.symlink(os.path.join("..", "..", name), out)
+        return
+    tmp = out + ".tmp"
+    shutil.rmtree(tmp, ignore_errors=True)
+    cmd = [capsim, "run", os.path.join("scenes", name + ".ini"), "-o", tmp, "--threads", threads, "--quiet"]
+    cmd += run_sets
+    for s in r["sets"]:
+        cmd += ["--set", s]
+    print(" ".join(shlex.quote(c) for c in cmd), flush=True)
+    rc = subprocess.call(cmd)
+    summary = os.path.join(tmp, "summary.json")
+    if not os.path.exists(summary):
+        sys.exit("error: reading %s, run %s wrote no summary (exit %d)" % (reading, name, rc))
+    # A run that failed (blow-up) is a result of its reading, kept with its status.
+    shutil.rmtree(out, ignore_errors=True)
+    os.rename(tmp, out)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,233 @@
+#!/usr/bin/python3
+"""Which reading of the paper reproduces it: every claim of
+reference_data/claims.tsv under every reading of paper/readings.tsv, with
+the report's tolerances unchanged, each reading's cost, and the force
+curves against the paper's four stated points.
+
+Definitions, the same for every reading (reference_data/README.md says why):
+- "broke at X %" (C1, C3) is the rupture (summary.json rupture_displacement:
+  > 1 % of the fluid out of the shell; for the empty shell, D17), never the
+  first broken bond, which on the r_max = 1.03 capsule is geometric.
+- "at F mN" (C2, C4) is the breaking load: the largest plate force up to
+  the rupture row. The force at the rupture row is shown beside it. A run
+  that never ruptured did not break: FAIL.
+- Claims that need the 3 x 3 grid (C5-C9) are evaluated only where a
+  reading has the grid (the literal reading: the paper stage's runs); for
+  the others they are "not run".
+
+The best reading, by a rule fixed before the runs: the most claims passed;
+among equals the smallest total error, the sum over C1-C4 of
+|capsim / paper - 1| (a claim without a value counts 1).
+
+usage: readings.py --runs RUNDIR --mode full|quick --ref REFDIR --out FIGDIR/readings
+"""
+import json
+import math
+import os
+import sys
+
+import numpy as np
+
+import capsim_runs as cr
+import claims as cl
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+TABLE = os.path.join(HERE, "..", "readings.tsv")
+CAPSULES = {"V": "validation", "B": "grid-kb4.67-rmax1.03", "E": "empty-shell"}
+ONE_CAPSULE_CLAIMS = ["C1", "C2", "C3", "C4", "C10", "C11", "C12", "C13", "C14", "C15"]
+FORCE_CLAIMS = {"C2": "grid-kb4.67-rmax1.03", "C4": "grid-kb4.67-rmax1.2"}
+
+
+def readings():
+    """The readings of paper/readings.tsv, or those named in $READINGS (space-separated)."""
+    only = os.environ.get("READINGS", "").split()
+    out = []
+    with open(TABLE) as f:
+        for line in f:
+            if line.startswith("#") or not line.strip():
+                continue
+            name, label, sets, capsules, empty_from = line.rstrip("\n").split("\t")
+            out.append({"name": name, "label": label, "sets": [] if sets == "-" else sets.split(),
+                        "capsules": [CAPSULES[c] for c in capsules.split(",")], "empty_from": empty_from})
+    unknown = set(only) - {r["name"] for r in out}
+    if unknown:
+        cr.die("READINGS names %s, which paper/readings.tsv does not have" % " ".join(sorted(unknown)))
+    if only:
+        keep = set(only) | {r["empty_from"] for r in out if r["name"] in only}
+        out = [r for r in out if r["name"] in keep]
+    return out
+
+
+def reading(name):
+    for r in readings():
+        if r["name"] == name:
+            return r
+    cr.die("paper/readings.tsv has no reading '%s'" % name)
+
+
+def run_targets(rundir):
+    """RUNDIR/readings/READING/NAME/summary.json of every run of the study (for the Makefile)."""
+    return ["%s/readings/%s/%s/summary.json" % (rundir, r["name"], c) for r in readings() for c in r["capsules"]]
+
+
+def breaking_load(run):
+    """(largest force up to the rupture row, force at the rupture row), N; None, None without rupture."""
+    rd = run.s("rupture_displacement")
+    if rd is None:
+        return None, None
+    d, f = run.disp_percent, run.force_N
+    upto = d <= 100 * rd + 1e-9
+    return float(f[upto].max()), run.s("rupture_force_N")
+
+
+def c_breaking_load(runs, name):
+    r = runs[name]
+    peak, at = breaking_load(r)
+    if peak is None:
+        return (cl.no_rupture(r), None, True,
+                "did not break; largest force %s" % cr.mN(float(np.max(r.force_N))))
+    return ("%s (breaking load: largest force up to rupture, %s)" % (cr.mN(peak), name), peak, True,
+            "force at the rupture row %s, rupture at %s" % (cr.mN(at), cr.pct(r.s("rupture_displacement"))))
+
+
+def reading_runs(rundir, r, mode):
+    """The Run objects one reading's claims read, by the names claims.py uses."""
+    base = os.path.join(rundir, "readings", r["name"])
+    runs = {}
+    for name in r["capsules"]:
+        runs[name] = cr.Run(base, name)
+    if "validation" in runs:
+        runs["grid-kb4.67-rmax1.2"] = runs["validation"]  # the validation capsule is kb 4.67 / r_max 1.2
+    if "empty-shell" not in runs:
+        runs["empty-shell"] = cr.Run(os.path.join(rundir, "readings", r["empty_from"]), "empty-shell")
+    if r["name"] == "literal":
+        for name in cr.GRID_RUNS:
+            if os.path.exists(os.path.join(rundir, name, "summary.json")):
+                runs.setdefault(name, cr.Run(rundir, name))
+    return runs
+
+
+def evaluate_reading(r, runs, claims, tols, pv):
+    rows = {}
+    for c in claims:
+        cid = c["claim"]
+        need = cl.NEEDS[cid][0]
+        if any(n not in runs for n in need):
+            rows[cid] = {"claim": cid, "result": "not run", "capsim": "needs %s" % ", ".join(
+                n for n in need if n not in runs), "difference": "-"}
+            continue
+        rows[cid] = cl.evaluate(cid, c, tols[cid], runs, pv)
+    return rows
+
+
+def total_error(rows, pv, claims):
+    err = 0.0
+    by_id = {c["claim"]: c for c in claims}
+    for cid in ("C1", "C2", "C3", "C4"):
+        row = rows[cid]
+        paper = cr.paper_value(pv, by_id[cid]["paper_value_ref"])
+        val = row.get("metric")
+        err += 1.0 if val is None else abs(val / paper - 1.0)
+    return err
+
+
+def cost(runs, r):
+    steps = wall = 0.0
+    for name in r["capsules"]:
+        s = runs[name].summary
+        steps += s.get("steps", 0)
+        wall += s.get("wall_seconds", 0) * s.get("threads", 1)
+    return int(steps), wall
+
+
+def figure(results, rundir, out):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2), sharey=True)
+    panels = [("grid-kb4.67-rmax1.03", "kb 4.67 N/m, r_max 1.03 r0", (45.0, 0.54)),
+              ("validation", "kb 4.67 N/m, r_max 1.2 r0 (validation)", (54.0, 1.46))]
+    for ax, (name, title, (d, f)) in zip(axes, panels):
+        for res in results:
+            run = res["runs"].get(name)
+            if run is None:
+                continue
+            ax.plot(run.disp_percent, 1e3 * run.force_N, lw=1, label=res["reading"]["name"])
+        ax.plot([d], [f], "k*", ms=12, label="paper: broke at %g %%, %g mN" % (d, f))
+        ax.set_title(title)
+        ax.set_xlabel("displacement (% of H0)")
+        ax.set_yscale("log")
+        ax.grid(alpha=0.3)
+    axes[0].set_ylabel("plate force (mN)")
+    axes[1].legend(fontsize=7, ncol=2)
+    fig.tight_layout()
+    cr.save(fig, out)
+
+
+def main():
+    p = cr.common_args(__doc__, out_required=True)
+    a = p.parse_args()
+    cr.ensure_outdir(a.out)
+    pv = cr.paper_values(a.ref)
+    tols = cr.tolerances(a.ref, a.mode)
+    claims = cr.claims(a.ref)
+    for cid, name in FORCE_CLAIMS.items():
+        cl.FUNCS[cid] = (lambda n: (lambda R: c_breaking_load(R, n)))(name)
+    results = []
+    for r in readings():
+        runs = reading_runs(a.runs, r, a.mode)
+        rows = evaluate_reading(r, runs, claims, tols, pv)
+        for cid in ("C1", "C2", "C3", "C4"):
+            rows[cid]["metric"] = cl.FUNCS[cid](runs)[1] if rows[cid]["result"] != "not run" else None
+        steps, cpu = cost(runs, r)
+        npass = sum(v["result"] == "pass" for v in rows.values())
+        results.append({"reading": r, "runs": runs, "rows": rows, "passed": npass,
+                        "error": total_error(rows, pv, claims), "steps": steps, "cpu_s": cpu})
+    best = sorted(results, key=lambda x: (-x["passed"], x["error"]))[0]
+    write_tables(results, best, claims, a)
+    figure(results, a.runs, a.out)
+    print("wrote %s.{md,tsv,json,png}: best reading %s (%d claims pass, C1-C4 error %.2f)"
+          % (a.out, best["reading"]["name"], best["passed"], best["error"]))
+
+
+def write_tables(results, best, claims, a):
+    ids = [c["claim"] for c in claims]
+    lines = ["# Readings of the paper: every claim under every reading (%s)" % a.mode, "",
+             "Rule fixed before the runs: the most claims passed, then the smallest C1-C4 error "
+             "(sum of |capsim / paper - 1|). Best: **%s** (%s)." % (best["reading"]["name"], best["reading"]["label"]),
+             "", "| reading | " + " | ".join(ids) + " | passed | C1-C4 error | steps | CPU s |",
+             "|---|" + "---|" * (len(ids) + 4)]
+    for res in results:
+        cells = []
+        for cid in ids:
+            v = res["rows"][cid]["result"]
+            cells.append({"pass": "pass", "FAIL": "FAIL", "not run": "-"}[v])
+        lines.append("| %s | %s | %d | %.2f | %d | %.0f |" % (res["reading"]["name"], " | ".join(cells),
+                                                            res["passed"], res["error"], res["steps"], res["cpu_s"]))
+    lines += ["", "## C1-C4 under each reading", "",
+              "| reading | C1 rupture % (paper 45) | C2 breaking load (paper 0.54 mN) | C3 rupture % (paper 54) | "
+              "C4 breaking load (paper 1.46 mN) |", "|---|---|---|---|---|"]
+    for res in results:
+        lines.append("| %s | %s |" % (res["reading"]["name"], " | ".join(
+            res["rows"][c]["capsim"] for c in ("C1", "C2", "C3", "C4"))))
+    lines += ["", "## Readings", ""]
+    for res in results:
+        r = res["reading"]
+        lines.append("- `%s`: %s; `%s`" % (r["name"], r["label"], " ".join(r["sets"]) or "(defaults)"))
+    with open(a.out + ".md", "w") as f:
+        f.write("\n".join(lines) + "\n")
+    with open(a.out + ".tsv", "w") as f:
+        f.write("# reading\t" + "\t".join(ids) + "\tpassed\tc1_c4_error\tsteps\tcpu_s\n")
+        for res in results:
+            f.write("%s\t%s\t%d\t%.4f\t%d\t%.1f\n" % (res["reading"]["name"], "\t".join(
+                res["rows"][c]["result"] for c in ids), res["passed"], res["error"], res["steps"], res["cpu_s"]))
+    with open(a.out + ".json", "w") as f:
+        json.dump({"mode": a.mode, "best": best["reading"]["name"], "readings": [
+            {"reading": res["reading"]["name"], "passed": res["passed"], "c1_c4_error": res["error"],
+             "steps": res["steps"], "cpu_s": res["cpu_s"],
+             "claims": {c: {k: v for k, v in res["rows"][c].items() if k != "metric"} for c in ids}}
+            for res in results]}, f, indent=1)
+
+
+if __name__ == "__main__":
+    main()
