@@ -5,6 +5,7 @@
 #include "common/error.hpp"
 #include "scene/overlap_check.hpp"
 #include "scene/scene.hpp"
+#include "scene/scene_size_estimate.hpp"
 #include "sph/lucy_kernel.hpp"
 
 namespace capsim {
@@ -108,6 +109,7 @@ double lattice_kernel_sum(double spacing, double support) {
 }
 
 Scene build_scene(const SceneConfig& c) {
+  require_scene_fits(c);  // before any loop over lattice sites and any allocation
   Scene s;
   std::vector<Site> shell, fluid;
   const bool box = c.geometry.kind == Geometry::FluidBox;
