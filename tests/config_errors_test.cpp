@@ -71,8 +71,8 @@ TEST(ConfigErrors, KeysOutsideSectionsAndDuplicatesAreErrors) {
 TEST(ConfigErrors, CommandLineOverridesAreCheckedToo) {
   const std::string msg = error_of("[fluid]\nsound_speed = 2\n", {"fluid.sound_speed=-1"});
   EXPECT_NE(msg.find("--set fluid.sound_speed: fluid.sound_speed = '-1'"), std::string::npos) << msg;
-  EXPECT_NE(error_of("", {"fluid.colour=blue"}).find("unknown key 'fluid.colour'"), std::string::npos);
-  EXPECT_NE(error_of("", {"nonsense"}).find("expected section.key=value"), std::string::npos);
+  EXPECT_NE(error_of("[fluid]\n", {"fluid.colour=blue"}).find("unknown key 'fluid.colour'"), std::string::npos);
+  EXPECT_NE(error_of("[fluid]\n", {"nonsense"}).find("expected section.key=value"), std::string::npos);
 }
 
 TEST(ConfigErrors, MissingFileIsAClearError) {

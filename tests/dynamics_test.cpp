@@ -13,7 +13,7 @@ using namespace capsim;
 TEST(Dynamics, FilledCapsuleAtRestStaysAtRest) {
   // Plate held 5 um away; 3000 adaptive steps (~9 us). Bounds: the boundary
   // fluid's 2 % density deficit relaxes with speeds far below c0 = 1.1 m/s.
-  Simulation sim(test::config_with(test::coarse({"plates.clearance=5e-6", "plates.speed=1e-6"})));
+  Simulation sim(test::config_with(test::coarse({"plates.clearance=5e-6", "plates.speed=1e-6", "run.max_time=10"})));
   double v_max = 0, dev_max = 0;
   for (int k = 0; k < 3000; ++k) {
     sim.step();
@@ -35,7 +35,7 @@ namespace {
 // and random shell velocities (0.02 m/s rms per component).
 SceneConfig free_shell(const std::string& extra) {
   return test::config_with(test::coarse({"fluid.enabled=false", "plates.model=wall", "plates.clearance=1e-5",
-                                         "plates.speed=1e-6", "integrator.timestep=fixed", "integrator.dt=5e-11",
+                                         "plates.speed=1e-6", "run.max_time=20", "integrator.timestep=fixed", "integrator.dt=5e-11",
                                          extra}));
 }
 

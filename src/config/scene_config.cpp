@@ -1,5 +1,6 @@
 #include "config/scene_config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -76,7 +77,9 @@ void read_shell(KeyReader& r, SceneConfig& c) {
 
 void read_repulsion(KeyReader& r, SceneConfig& c) {
   auto& p = c.repulsion;
-  p.epsilon = r.number("repulsion.epsilon", 5e-15, "J", Range::non_negative(), "epsilon of Eq. 12.");
+  p.epsilon = r.number("repulsion.epsilon", 5e-15, "J", Range::positive(),
+                       "epsilon of Eq. 12. 0 is refused: the repulsion is the only contact of the plates with the "
+                       "capsule, which they would pass through.");
   p.sigma_ratio = r.number("repulsion.sigma_ratio", 1.1, "1 (ratio to lattice.spacing)", Range::positive(),
                            "Repulsion radius sigma / dL; the force is zero for r >= sigma.");
   p.exponent_a = r.number("repulsion.exponent_a", 12, "1", Range::positive(), "Exponent a of Eq. 12.");
@@ -171,6 +174,11 @@ void check_consistency(const KeyReader& r, const SceneConfig& c) {
     r.inconsistent("output.observable_interval", "output.frame_interval", "observable_interval <= frame_interval");
   if (c.integrator.mode == TimestepMode::Adaptive && c.integrator.dt_min >= c.integrator.dt_max)
     r.inconsistent("integrator.dt_min", "integrator.dt_max", "dt_min < dt_max");
+  if (c.plates.drive == PlateDrive::Displacement &&
+      !(c.settle.duration + c.plates.clearance / c.plates.speed < c.run.max_time))
+    r.inconsistent("plates.clearance", "run.max_time",
+                   "a plate that reaches the capsule within the run: settle.duration + clearance / plates.speed "
+                   "< run.max_time");
   if (c.run.domain_factor * c.body_extent() < c.plates.width && c.plates.model == PlateModel::Particles)
     r.inconsistent("run.domain_factor", "plates.width", "a domain (domain_factor x outer diameter) wider than the plates");
 }
@@ -188,9 +196,42 @@ SceneConfig read_all(KeyReader& r, const std::string& name) {
   return c;
 }
 
+// The sections of the keys a scene accepts, in the order of docs/config.md.
+const std::vector<std::string>& known_sections() {
+  static const std::vector<std::string> sections = [] {
+    ConfigSource empty = ConfigSource::empty();
+    KeyReader r(empty);
+    read_all(r, "");
+    std::vector<std::string> out;
+    for (const auto& spec : r.specs()) {
+      const std::string sec = spec.key.substr(0, spec.key.find('.'));
+      if (std::find(out.begin(), out.end(), sec) == out.end()) out.push_back(sec);
+    }
+    return out;
+  }();
+  return sections;
+}
+
+// A text (a scene file) must be a capsim scene: each [section] known, and at
+// least one of them, so that a file of something else never runs as the defaults.
+void check_sections(const ConfigSource& source) {
+  if (!source.has_text()) return;
+  const auto& known = known_sections();
+  std::string list;
+  for (const auto& k : known) list += (list.empty() ? "[" : ", [") + k + "]";
+  for (const auto& sec : source.sections())
+    if (std::find(known.begin(), known.end(), sec.name) == known.end())
+      throw Error(source.name() + ":" + std::to_string(sec.line) + ": unknown section [" + sec.name +
+                  "]; a scene has " + list + " (docs/config.md)");
+  if (source.sections().empty())
+    throw Error(source.name() + ": not a capsim scene file: no [section] (expected " + list +
+                "; docs/config.md); for the built-in defaults give --defaults instead of a file");
+}
+
 }  // namespace
 
 SceneConfig load_scene_config(ConfigSource& source) {
+  check_sections(source);
   KeyReader r(source);
   SceneConfig c = read_all(r, source.name());
   r.reject_unknown_keys();
@@ -219,6 +260,23 @@ std::string config_reference_markdown() {
       << "overridden on the command line with `--set section.key=value`. Unknown keys, values of the\n"
       << "wrong type or out of range, and inconsistent combinations are errors naming file, line,\n"
       << "value and what was expected; nothing is clamped. All units are SI.\n\n"
+      << "What is not a scene, and other input decisions (issue 12):\n\n"
+      << "- A scene argument must be a text file with at least one known `[section]`: a directory, an empty\n"
+      << "  file, binary content (a NUL or other control byte, invalid UTF-8), an unknown `[section]` or a line\n"
+      << "  that is neither `[section]` nor `key = value` is an error naming the file (and line). The\n"
+      << "  built-in defaults are used only when asked for: `--defaults` instead of a scene file.\n"
+      << "- A key given twice, in a file or as `--set` twice, is an error: a repeat is a slip, and \"the\n"
+      << "  last one wins\" would silently run another experiment. `--set` overrides a key of the file.\n"
+      << "- Numbers must be finite and normal: `nan`, `inf`, values that overflow (`1e400`) or underflow\n"
+      << "  to a denormal or zero (`1e-320`, `1e-400`) are errors; `-0` is 0 (accepted where 0 is allowed).\n"
+      << "- A displacement-driven plate that cannot reach the capsule within `run.max_time`\n"
+      << "  (`settle.duration + plates.clearance / plates.speed >= run.max_time`) is an error: the run would\n"
+      << "  end intact with zero force, a non-result that reads like a result.\n"
+      << "- `repulsion.epsilon = 0` is an error, not a warning: Eq. 12 is the only contact of the plates\n"
+      << "  with the capsule, so the plates would pass through it.\n"
+      << "- Before anything is allocated, the scene's lattice sites, particles, bonds and memory are estimated\n"
+      << "  (400 B per particle, 64 B per bond, 64 MB fixed; docs/performance.md measured 216-279 B per\n"
+      << "  particle) and a scene that does not fit in the memory available (MemAvailable) is refused.\n\n"
       << "| key | unit | default | allowed | meaning |\n|---|---|---|---|---|\n";
   for (const auto& s : r.specs())
     out << "| `" << s.key << "` | " << s.unit << " | " << s.default_text << " | " << s.expected << " | "
