@@ -23,7 +23,7 @@ SPACING = 1.07e-6
 def bench(capsim, n, threads, steps, repeats):
     side = 2 * n * SPACING
     cmd = [capsim, "bench", "--json", "--steps", str(steps), "--warmup", "10", "--repeats", str(repeats),
-           "--threads", str(threads), "--set", "scene.geometry=fluid_box", "--set", f"fluid_box.side={side:.6e}",
+           "--threads", str(threads), "--defaults", "--set", "scene.geometry=fluid_box", "--set", f"fluid_box.side={side:.6e}",
            "--set", "plates.model=wall", "--set", "plates.speed=2"]
     out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
     return json.loads(out.strip().splitlines()[-1])

@@ -103,7 +103,7 @@ TEST(BlowUpGuard, RunEndsWithTheLastGoodFrameAndTheDiagnostic) {
   fs::remove_all(dir);
   const fs::path err = dir.string() + ".err";
   const std::string cmd = std::string(CAPSIM_BINARY) +
-                          " run --set lattice.spacing=1.6e-6 --set plates.speed=2 --set integrator.timestep=fixed "
+                          " run --defaults --set lattice.spacing=1.6e-6 --set plates.speed=2 --set integrator.timestep=fixed "
                           "--set integrator.dt=3e-8 --set output.frame_interval=1e-6 "
                           "--set output.observable_interval=2e-7 --threads 2 --quiet -o " +
                           dir.string() + " 2>" + err.string();

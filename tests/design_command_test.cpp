@@ -23,7 +23,7 @@ namespace {
 // 1.03 so it breaks at about 9 % of H0; fine observable rows so the sampled
 // peak is close to the true one. A run takes a few seconds on one core.
 const char* kScene =
-    "--set lattice.spacing=2.0e-6 --set fluid.enabled=false --set plates.model=wall "
+    "--defaults --set lattice.spacing=2.0e-6 --set fluid.enabled=false --set plates.model=wall "
     "--set shell.break_ratio=1.03 --set run.end_displacement=0.12 --set output.observable_interval=1e-7 "
     "--set output.frame_interval=1e-5";
 
@@ -169,7 +169,7 @@ TEST(DesignCommand, BadInputStopsBeforeAnyRun) {
   };
   for (const auto& c : cases) {
     const fs::path dir = fresh("bad");
-    const Result d = run_capsim("design " + c.args + " -o " + dir.string());
+    const Result d = run_capsim("design --defaults " + c.args + " -o " + dir.string());
     EXPECT_EQ(d.exit_code, 2) << c.args << "\n" << d.output;
     EXPECT_NE(d.output.find(c.message), std::string::npos) << c.args << "\n" << d.output;
     EXPECT_FALSE(fs::exists(dir)) << c.args;
@@ -178,7 +178,7 @@ TEST(DesignCommand, BadInputStopsBeforeAnyRun) {
   const fs::path dir = fresh("taken");
   fs::create_directories(dir);
   std::ofstream(dir / "design.json") << "{}";
-  const Result d = run_capsim("design --target-peak-force 1e-5 -o " + dir.string());
+  const Result d = run_capsim("design --defaults --target-peak-force 1e-5 -o " + dir.string());
   EXPECT_EQ(d.exit_code, 2);
   EXPECT_NE(d.output.find("already holds a design"), std::string::npos) << d.output;
 }

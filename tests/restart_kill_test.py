@@ -17,7 +17,7 @@ import time
 import h5py
 import numpy as np
 
-SCENE = ["--set", "lattice.spacing=1.6e-6", "--set", "plates.speed=2", "--set", "shell.break_ratio=1.03",
+SCENE = ["--defaults", "--set", "lattice.spacing=1.6e-6", "--set", "plates.speed=2", "--set", "shell.break_ratio=1.03",
          "--set", "run.max_steps=900", "--set", "output.frame_interval=2e-7",
          "--set", "output.observable_interval=5e-8", "--threads", "2", "--quiet"]
 

@@ -43,7 +43,7 @@ int run_capsim(const std::string& args, const fs::path& err) {
 // A coarse capsule crushed at 4 m/s with brittle bonds: bonds break, the
 // lists are rebuilt and the adaptive dt varies within the 300 steps.
 const std::string kScene =
-    "--set lattice.spacing=1.6e-6 --set plates.speed=4 --set shell.break_ratio=1.03 --set run.max_steps=300 "
+    "--defaults --set lattice.spacing=1.6e-6 --set plates.speed=4 --set shell.break_ratio=1.03 --set run.max_steps=300 "
     "--set output.frame_interval=1e-7 --set output.observable_interval=2.5e-8 --threads 2";
 
 // Every value of a dataset, as raw bytes.
@@ -148,7 +148,7 @@ TEST(Restart, RefusesADirectoryWithoutACheckpoint) {
   EXPECT_EQ(run_capsim("run --restart " + dir.string(), err), 2);
   EXPECT_NE(slurp(err).find(dir.string() + ": no checkpoint.h5 to restart from"), std::string::npos) << slurp(err);
   // A run made with checkpoints off has its files but still no checkpoint.
-  ASSERT_EQ(run_capsim("run --set lattice.spacing=1.6e-6 --set run.max_steps=5 --set output.checkpoint_interval=0 -o " +
+  ASSERT_EQ(run_capsim("run --defaults --set lattice.spacing=1.6e-6 --set run.max_steps=5 --set output.checkpoint_interval=0 -o " +
                        dir.string(), err), 0) << slurp(err);
   EXPECT_TRUE(fs::exists(dir / "run.h5"));
   EXPECT_EQ(run_capsim("run --restart " + dir.string(), err), 2);
@@ -158,7 +158,7 @@ TEST(Restart, RefusesADirectoryWithoutACheckpoint) {
 TEST(Restart, RefusesACompletedRunAndSceneArguments) {
   const fs::path dir = fresh_dir("capsim_restart_done");
   const fs::path err = fs::path(testing::TempDir()) / "capsim_restart_done.err";
-  ASSERT_EQ(run_capsim("run --set lattice.spacing=1.6e-6 --set run.max_steps=5 -o " + dir.string(), err), 0);
+  ASSERT_EQ(run_capsim("run --defaults --set lattice.spacing=1.6e-6 --set run.max_steps=5 -o " + dir.string(), err), 0);
   EXPECT_EQ(run_capsim("run --restart " + dir.string(), err), 2);
   EXPECT_NE(slurp(err).find("the run has completed: reached run.max_steps; there is nothing to restart"),
             std::string::npos) << slurp(err);

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "app/command_checks.hpp"
 #include "capsim/version.hpp"
 #include "common/error.hpp"
 #include "simulation/simulation.hpp"
@@ -122,9 +123,10 @@ int bench_main(int argc, char** argv) {
   long steps = 500, warmup = 100;
   int repeats = 5;
   std::vector<int> thread_counts;
-  bool json = false;
+  bool json = false, defaults = false;
   po::options_description opts("bench options");
   opts.add_options()("scene", po::value(&scene), "scene file (default: the built-in scenes)")(
+      "defaults", po::bool_switch(&defaults), "the built-in default scene (with --set) instead of the built-in set")(
       "set", po::value(&sets)->composing(), "override a key of --scene")("steps", po::value(&steps), "timed steps")(
       "warmup", po::value(&warmup), "untimed steps first")("repeats", po::value(&repeats), "repeats (median)")(
       "threads", po::value(&thread_counts)->multitoken(), "thread counts (default: 1 2)")(
@@ -135,10 +137,13 @@ int bench_main(int argc, char** argv) {
   po::store(po::command_line_parser(argc, argv).options(opts).positional(pos).run(), vm);
   po::notify(vm);
   if (steps < 1 || warmup < 0 || repeats < 1) throw Error("bench: --steps >= 1, --warmup >= 0, --repeats >= 1");
+  for (int t : thread_counts) check_threads(t, "bench");
   if (thread_counts.empty()) thread_counts = {1, 2};
+  // No scene and no --set: the built-in set of scenes; --set needs a scene or --defaults.
+  const bool builtin = scene.empty() && !defaults && sets.empty();
+  if (!builtin) chosen_scene(scene, defaults, "bench");
   const std::vector<BenchScene> scenes =
-      scene.empty() && sets.empty() ? builtin_scenes() : std::vector<BenchScene>{{scene.empty() ? "defaults" : scene,
-                                                                                  scene, sets}};
+      builtin ? builtin_scenes() : std::vector<BenchScene>{{scene.empty() ? "defaults" : scene, scene, sets}};
   if (!json)
     std::printf("capsim %s bench: %ld steps after %ld warm-up, median of %d; flags: %s\n", kVersion, steps, warmup,
                 repeats, CAPSIM_CXX_FLAGS);

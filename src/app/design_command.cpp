@@ -10,12 +10,14 @@
 #include <set>
 #include <sstream>
 
+#include "app/command_checks.hpp"
 #include "app/stop_signal.hpp"
 #include "common/error.hpp"
 #include "design/bracket_search.hpp"
 #include "design/design_record.hpp"
 #include "design/newton_search.hpp"
 #include "design/response_fit.hpp"
+#include "scene/scene_size_estimate.hpp"
 
 namespace capsim {
 namespace {
@@ -33,13 +35,14 @@ constexpr int kMaxExpansions = 3;      // default bounds may double their width 
 const char* kSelf = "/proc/self/exe";
 
 const char* kDesignUsage =
-    "usage: capsim design [SCENE] --target-peak-force F [--target-displacement D] [--target KEY=VALUE]...\n"
+    "usage: capsim design SCENE|--defaults --target-peak-force F [--target-displacement D] [--target KEY=VALUE]...\n"
     "         [--free E,r_max] [--bounds E=LO:HI,r_max=LO:HI] [--tolerance 0.02] [--jobs 2]\n"
     "         [--max-runs 16] [--noise-runs 2] [--report KEY,...] [--set section.key=value]... -o DIR\n"
     "Finds shell parameters whose runs rupture at the target (docs/design.md).\n";
 
 struct DesignOptions {
   std::string scene, output_dir, free_list, bounds;
+  bool defaults = false;
   std::vector<std::string> sets, targets, report;
   double target_force = 0, target_displacement = 0, tolerance = 0.02;
   int jobs = 2, max_runs = 16, noise_runs = 2;
@@ -73,6 +76,7 @@ DesignOptions parse_options(int argc, char** argv, bool& help) {
   DesignOptions o;
   po::options_description opts("design options");
   opts.add_options()("help,h", "this help")("scene", po::value(&o.scene), "scene file (INI)")(
+      "defaults", po::bool_switch(&o.defaults), "use the built-in default scene (no scene file)")(
       "target-peak-force", po::value(&o.target_force), "N: breaking force (largest plate force up to rupture)")(
       "target-displacement", po::value(&o.target_displacement), "1: rupture displacement (fraction of H0)")(
       "target", po::value(&o.targets)->composing(), "KEY=VALUE: a numeric summary.json key as a target")(
@@ -98,6 +102,7 @@ DesignOptions parse_options(int argc, char** argv, bool& help) {
     return o;
   }
   if (!vm.count("output")) throw Error("design: -o DIR is required");
+  chosen_scene(o.scene, o.defaults, "design");
   if (vm.count("target-peak-force") && !(o.target_force > 0))
     throw Error("--target-peak-force " + std::to_string(o.target_force) + ": expected a force > 0 [N]");
   if (vm.count("target-displacement") && !(o.target_displacement > 0 && o.target_displacement <= 1))
@@ -227,7 +232,7 @@ class DesignSession {
     std::snprintf(name, sizeof name, "run-%03d", r.index);
     r.dir = (dir_ / name).string();
     r.argv = {exe_, "run"};
-    if (!setup_.scene.empty()) r.argv.push_back(setup_.scene);
+    r.argv.push_back(setup_.scene.empty() ? "--defaults" : setup_.scene);
     for (const char* a : {"-o", r.dir.c_str(), "--threads", "1", "--quiet"}) r.argv.emplace_back(a);
     for (const std::string& s : sets) {
       r.argv.emplace_back("--set");
@@ -527,6 +532,7 @@ int design_main(int argc, char** argv) {
   setup.sets = o.sets;
   setup.targets = targets_of(o);
   const SceneConfig base = load_scene_file(o.scene, o.sets);
+  require_scene_fits(base);  // before the output folder and the first child run
   setup.free = free_parameters(o, setup.targets.size(), base);
   const int min_runs = setup.free.size() == 1 ? 2 : 3;
   if (o.max_runs < min_runs)

@@ -1,18 +1,25 @@
-// capsim command line: run, check, config-doc.
+// capsim command line: run, check, analyze, design, render, bench,
+// export-lammps, config-doc. Every failure ends here as one line on stderr,
+// `capsim: error: ...`, and the exit status of common/exit_status.hpp.
 #include <boost/program_options.hpp>
 #include <cstdio>
+#include <exception>
 #include <fstream>
 #include <iostream>
+#include <new>
 
 #include "app/analyze_command.hpp"
 #include "app/bench_command.hpp"
+#include "app/command_checks.hpp"
 #include "app/design_command.hpp"
 #include "app/run_command.hpp"
 #include "capsim/version.hpp"
 #include "common/error.hpp"
+#include "common/exit_status.hpp"
 #include "config/scene_config.hpp"
 #include "lammps/lammps_export.hpp"
 #include "scene/scene.hpp"
+#include "scene/scene_size_estimate.hpp"
 #ifdef CAPSIM_WITH_RENDER
 #include "render_command.hpp"
 #endif
@@ -25,17 +32,19 @@ namespace {
 const char* kUsage =
     "usage: capsim <command> [options]\n"
     "commands:\n"
-    "  run [SCENE] [--set k=v]... -o OUTDIR [--threads N] [--quiet]   compress a capsule\n"
+    "  run SCENE|--defaults [--set k=v]... -o OUTDIR [--threads N] [--quiet]   compress a capsule\n"
     "  run --restart OUTDIR [--threads N] [--quiet]   continue an interrupted run from its checkpoint\n"
-    "  check [SCENE] [--set k=v]...       validate a scene and print its particle counts\n"
+    "  check SCENE|--defaults [--set k=v]...   validate a scene and print its particle counts\n"
     "  analyze RUNDIR [-o OUTDIR]         recompute the fracture and release analysis of a run\n"
-    "  design [SCENE] --target-peak-force F [--free E,r_max] -o DIR   find shell parameters (capsim design --help)\n"
+    "  design SCENE|--defaults --target-peak-force F [--free E,r_max] -o DIR   find shell parameters (capsim design --help)\n"
     "  render RUN.h5 [options] -o out.png     draw a frame (capsim render --help)\n"
-    "  bench [--scene FILE] [--steps N] [--threads T...] [--json]   time steps (median of repeats)\n"
-    "  export-lammps [SCENE] [--set k=v]... -o DIR   LAMMPS data file + input script of the scene\n"
+    "  bench [--scene FILE|--defaults] [--steps N] [--threads T...] [--json]   time steps (median of repeats)\n"
+    "  export-lammps SCENE|--defaults [--set k=v]... -o DIR   LAMMPS data file + input script of the scene\n"
     "  config-doc                         print the scene key reference (docs/config.md)\n"
     "  --version\n"
-    "Without SCENE the built-in defaults are used (the paper's validation scene).\n";
+    "--defaults uses the built-in defaults (the paper's validation scene) instead of a scene file.\n"
+    "Exit status: 0 done, 1 numerical failure, 2 bad input, 3 I/O failure, 4 out of memory,\n"
+    "5 internal error, 128+signal interrupted.\n";
 
 po::variables_map parse(int argc, char** argv, po::options_description& opts) {
   po::positional_options_description pos;
@@ -48,50 +57,89 @@ po::variables_map parse(int argc, char** argv, po::options_description& opts) {
 
 int cmd_run(int argc, char** argv) {
   RunOptions o;
+  bool defaults = false;
   po::options_description opts("run options");
   opts.add_options()("scene", po::value(&o.scene), "scene file (INI)")(
+      "defaults", po::bool_switch(&defaults), "use the built-in default scene (no scene file)")(
       "set", po::value(&o.overrides)->composing(), "override a key: section.key=value")(
       "output,o", po::value(&o.output_dir), "output directory")(
       "restart", po::value(&o.restart_dir), "continue the run in this output directory from its checkpoint")(
       "threads", po::value(&o.threads), "OpenMP threads")("quiet,q", po::bool_switch(&o.quiet), "no progress output")(
       "crash-after-steps", po::value(&o.crash_after_steps), "tests only: exit abruptly after this step");
   const po::variables_map vm = parse(argc, argv, opts);
-  if (vm.count("threads") && o.threads < 1)
-    throw Error("--threads " + std::to_string(o.threads) + ": expected a whole number >= 1");
+  if (vm.count("threads")) check_threads(o.threads, "run");
   if (o.restart_dir.empty() && !vm.count("output"))
     throw po::error("the option '--output' is required (or --restart OUTDIR to continue a run)");
   if (!o.restart_dir.empty() && vm.count("output"))
     throw Error("--restart OUTDIR writes into OUTDIR: give no -o");
+  if (!o.restart_dir.empty() && defaults)
+    throw Error("--restart continues a run with the configuration stored in its run.h5: give no --defaults");
+  if (o.restart_dir.empty()) {
+    chosen_scene(o.scene, defaults, "run");
+    // Refuse a scene too large for this machine before the output folder is made.
+    require_scene_fits(load_scene_file(o.scene, o.overrides));
+  }
   return run_scene(o);
 }
 
 int cmd_check(int argc, char** argv) {
   std::string scene;
+  bool defaults = false;
   std::vector<std::string> sets;
   po::options_description opts("check options");
-  opts.add_options()("scene", po::value(&scene), "scene file")("set", po::value(&sets)->composing(), "override");
+  opts.add_options()("scene", po::value(&scene), "scene file")("set", po::value(&sets)->composing(), "override")(
+      "defaults", po::bool_switch(&defaults), "use the built-in default scene");
   parse(argc, argv, opts);
+  chosen_scene(scene, defaults, "check");
   const SceneConfig c = load_scene_file(scene, sets);
-  const Scene s = build_scene(c);
+  const Scene s = build_scene(c);  // refuses a scene too large for this machine first
+  const SceneSizeEstimate e = estimate_scene_size(c);
+  const std::optional<double> available = available_memory_bytes();
   std::printf("scene ok: %s\nfluid %u, shell %u, plate %u particles, %zu bonds\nkb = %.6g N/m, h = %.6g m, "
-              "sigma = %.6g m, alpha = %.6g, fluid mass = %.6g kg\n\n%s",
+              "sigma = %.6g m, alpha = %.6g, fluid mass = %.6g kg\nmemory estimate %s (%s available)\n\n%s",
               c.name.c_str(), s.particles.fluid.size(), s.particles.shell.size(),
               s.particles.lower_plate.size() + s.particles.upper_plate.size(), s.bonds.size(), c.shell.kb(),
-              c.support_radius(), c.sigma(), c.alpha(), s.fluid_particle_mass, c.resolved_ini.c_str());
+              c.support_radius(), c.sigma(), c.alpha(), s.fluid_particle_mass, format_bytes(e.bytes).c_str(),
+              available ? format_bytes(*available).c_str() : "unknown", c.resolved_ini.c_str());
   return 0;
 }
 
 int cmd_export_lammps(int argc, char** argv) {
   std::string scene, dir;
+  bool defaults = false;
   std::vector<std::string> sets;
   po::options_description opts("export-lammps options");
   opts.add_options()("scene", po::value(&scene), "scene file")("set", po::value(&sets)->composing(), "override")(
-      "output,o", po::value(&dir)->required(), "output directory");
+      "output,o", po::value(&dir)->required(), "output directory")(
+      "defaults", po::bool_switch(&defaults), "use the built-in default scene");
   parse(argc, argv, opts);
+  chosen_scene(scene, defaults, "export-lammps");
   const LammpsExport e = export_lammps(load_scene_file(scene, sets), dir);
   std::printf("wrote %s and %s (%zu bond types); run: cd %s && lmp -in in.capsule [-var steps N] (default %ld)\n",
               e.data_file.c_str(), e.input_file.c_str(), e.bond_types, dir.c_str(), e.default_steps);
   return 0;
+}
+
+
+int dispatch(const std::string& cmd, int argc, char** argv) {
+  if (cmd == "run") return cmd_run(argc - 1, argv + 1);
+  if (cmd == "check") return cmd_check(argc - 1, argv + 1);
+  if (cmd == "analyze") return analyze_main(argc - 1, argv + 1);
+  if (cmd == "bench") return bench_main(argc - 1, argv + 1);
+  if (cmd == "design") return design_main(argc - 1, argv + 1);
+  if (cmd == "export-lammps") return cmd_export_lammps(argc - 1, argv + 1);
+#ifdef CAPSIM_WITH_RENDER
+  if (cmd == "render") return render_main(argc - 1, argv + 1);
+#endif
+  if (cmd == "config-doc" || cmd == "--version" || cmd == "--help" || cmd == "-h" || cmd == "help") {
+    if (argc > 2) throw Error(cmd + " takes no arguments (got '" + argv[2] + "')");
+    if (cmd == "config-doc") std::fputs(config_reference_markdown().c_str(), stdout);
+    else if (cmd == "--version") std::printf("capsim %s\n", kVersion);
+    else std::fputs(kUsage, stdout);
+    return exit_status::kDone;
+  }
+  std::fprintf(stderr, "capsim: error: unknown command '%s'\n%s", cmd.c_str(), kUsage);
+  return exit_status::kBadInput;
 }
 
 }  // namespace
@@ -99,38 +147,30 @@ int cmd_export_lammps(int argc, char** argv) {
 int main(int argc, char** argv) {
   if (argc < 2) {
     std::fputs(kUsage, stderr);
-    return 2;
+    return exit_status::kBadInput;
   }
   const std::string cmd = argv[1];
+  // One line per failure and the documented status; nothing escapes as an abort.
   try {
-    if (cmd == "run") return cmd_run(argc - 1, argv + 1);
-    if (cmd == "check") return cmd_check(argc - 1, argv + 1);
-    if (cmd == "analyze") return analyze_main(argc - 1, argv + 1);
-    if (cmd == "bench") return bench_main(argc - 1, argv + 1);
-    if (cmd == "design") return design_main(argc - 1, argv + 1);
-    if (cmd == "export-lammps") return cmd_export_lammps(argc - 1, argv + 1);
-#ifdef CAPSIM_WITH_RENDER
-    if (cmd == "render") return render_main(argc - 1, argv + 1);
-#endif
-    if (cmd == "config-doc") {
-      std::fputs(config_reference_markdown().c_str(), stdout);
-      return 0;
-    }
-    if (cmd == "--version") {
-      std::printf("capsim %s\n", kVersion);
-      return 0;
-    }
-    if (cmd == "--help" || cmd == "-h" || cmd == "help") {
-      std::fputs(kUsage, stdout);
-      return 0;
-    }
-    std::fprintf(stderr, "capsim: unknown command '%s'\n%s", cmd.c_str(), kUsage);
-    return 2;
+    return dispatch(cmd, argc, argv);
   } catch (const po::error& e) {
-    std::fprintf(stderr, "capsim %s: %s\n%s", cmd.c_str(), e.what(), kUsage);
-    return 2;
+    std::fprintf(stderr, "capsim: error: %s: %s (capsim --help for usage)\n", cmd.c_str(), e.what());
+    return exit_status::kBadInput;
+  } catch (const IoError& e) {
+    std::fprintf(stderr, "capsim: error: %s\n", e.what());
+    return exit_status::kIoFailure;
   } catch (const Error& e) {
     std::fprintf(stderr, "capsim: error: %s\n", e.what());
-    return 2;
+    return exit_status::kBadInput;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "capsim: error: out of memory (an allocation failed; the scene's estimate fitted the "
+                         "memory available when it started): use fewer particles or free memory\n");
+    return exit_status::kOutOfMemory;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "capsim: error: internal error: %s (a bug in capsim; please report it)\n", e.what());
+    return exit_status::kInternalError;
+  } catch (...) {
+    std::fprintf(stderr, "capsim: error: internal error: an unknown exception (a bug in capsim; please report it)\n");
+    return exit_status::kInternalError;
   }
 }
