@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "common/error.hpp"
+#include "common/exit_status.hpp"
 #include "render_job.hpp"
 #include "render_options.hpp"
 
@@ -110,14 +111,15 @@ int render_main(int argc, char** argv) {
     return run(argc, argv);
   } catch (const po::error& e) {
     std::fprintf(stderr, "capsim render: %s\n%s(capsim render --help lists the options)\n", e.what(), kRenderUsage);
-    return 2;
+    return exit_status::kBadInput;
+  } catch (const IoError& e) {
+    std::fprintf(stderr, "capsim render: error: %s\n", e.what());
+    return exit_status::kIoFailure;
   } catch (const Error& e) {
     std::fprintf(stderr, "capsim render: error: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "capsim render: internal error: %s\n", e.what());
-    return 1;
+    return exit_status::kBadInput;
   }
+  // Anything else (std::bad_alloc, a bug) goes on to main(), which reports it with its status.
 }
 
 }  // namespace capsim

@@ -1,7 +1,9 @@
 #include "app/analyze_command.hpp"
 
 #include <boost/program_options.hpp>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -25,19 +27,49 @@ struct AnalyzeOptions {
   bool quiet = false;
 };
 
+// summary.json as a run writes it: an object with at least its status and step count,
+// so that a file of another shape is named here, not met as a JSON type error later.
 nlohmann::json read_summary(const fs::path& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec))
+    throw Error(path.string() + ": missing (expected a capsim run directory with summary.json and run.h5)");
+  if (fs::is_directory(path, ec)) throw Error(path.string() + ": is a directory, expected the run's summary.json");
+  errno = 0;
   std::ifstream in(path);
-  if (!in) throw Error(path.string() + ": missing (expected a capsim run directory with summary.json and run.h5)");
+  if (!in) throw IoError(path.string() + ": cannot open (" + std::strerror(errno ? errno : EIO) + ")");
+  nlohmann::json j;
   try {
-    return nlohmann::json::parse(in);
+    j = nlohmann::json::parse(in);
   } catch (const nlohmann::json::exception& e) {
+    if (in.bad()) throw IoError(path.string() + ": cannot read (" + std::strerror(errno ? errno : EIO) + ")");
     throw Error(path.string() + ": not valid JSON (" + e.what() + ")");
   }
+  const auto wrong = [&](const std::string& what) {
+    throw Error(path.string() + ": not a capsim run summary: " + what + " (docs/file-format.md)");
+  };
+  if (!j.is_object()) wrong(std::string("a JSON ") + j.type_name() + ", expected an object");
+  if (!j.contains("status") || !j["status"].is_string()) wrong("no \"status\" string");
+  if (!j.contains("steps") || !j["steps"].is_number_integer()) wrong("no \"steps\" whole number");
+  return j;
 }
 
 void write_summary(const fs::path& path, const nlohmann::json& j) {
   std::ofstream out(path);
-  if (!(out << j.dump(2) << "\n")) throw Error(path.string() + ": cannot write");
+  if (!(out << j.dump(2) << "\n")) throw IoError(path.string() + ": cannot write (" + std::strerror(errno ? errno : EIO) + ")");
+}
+
+// Runs `read` on run.h5; an error of HDF5 or of the record reader gets the file's name.
+template <typename F>
+RunAnalysis from_run_file(const fs::path& h5path, F read) {
+  try {
+    return read();
+  } catch (const IoError&) {
+    throw;
+  } catch (const Error& e) {
+    const std::string msg = e.what();
+    if (msg.find(h5path.string()) != std::string::npos) throw;
+    throw Error(h5path.string() + ": " + msg + " (truncated, corrupt or not a capsim run file?)");
+  }
 }
 
 void report(const RunAnalysis& a, const fs::path& where) {
@@ -49,24 +81,30 @@ void report(const RunAnalysis& a, const fs::path& where) {
 
 int analyze(const AnalyzeOptions& o) {
   const fs::path dir(o.run_dir), h5path = dir / "run.h5";
-  if (!fs::exists(h5path)) throw Error(h5path.string() + ": missing (expected a capsim run directory)");
+  std::error_code ec;
+  if (!fs::exists(dir, ec)) throw Error(dir.string() + ": no such run directory");
+  if (!fs::is_directory(dir, ec)) throw Error(dir.string() + ": not a directory (expected a capsim run directory)");
+  if (!fs::exists(h5path, ec)) throw Error(h5path.string() + ": missing (expected a capsim run directory)");
+  if (!fs::is_regular_file(h5path, ec)) throw Error(h5path.string() + ": not a file (expected the run's run.h5)");
   nlohmann::json summary = read_summary(dir / "summary.json");
   AnalysisOptions options;
   options.fracture.min_area_factor = o.min_crack_area_factor;
   RunAnalysis a;
   fs::path out_dir = dir;
   if (o.output_dir.empty()) {
-    h5::Handle f = h5::open_file_readwrite(h5path.string());
-    a = analyze_and_write(f.id(), options);
+    a = from_run_file(h5path, [&] {
+      h5::Handle f = h5::open_file_readwrite(h5path.string());
+      return analyze_and_write(f.id(), options);
+    });
   } else {
     out_dir = o.output_dir;
     std::error_code ec;
     fs::create_directories(out_dir, ec);
-    if (ec) throw Error(out_dir.string() + ": cannot create output directory (" + ec.message() + ")");
-    {
+    if (ec) throw IoError(out_dir.string() + ": cannot create output directory (" + ec.message() + ")");
+    a = from_run_file(h5path, [&] {
       h5::Handle f = h5::open_file_readonly(h5path.string());
-      a = analyze_run(read_run_record(f.id()), options);
-    }
+      return analyze_run(read_run_record(f.id()), options);
+    });
     h5::Handle out = h5::create_file((out_dir / "analysis.h5").string());
     write_analysis(out.id(), a);
   }
