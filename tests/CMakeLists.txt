@@ -36,3 +36,7 @@ set_tests_properties(paper_quick PROPERTIES TIMEOUT 1500)
 # The speed-against-error study's metrics on synthetic runs, and the presets against their study points.
 add_test(NAME convergence_metrics COMMAND /usr/bin/python3 -B ${CMAKE_CURRENT_SOURCE_DIR}/convergence_metrics_test.py
                                           $<TARGET_FILE:capsim>)
+
+# Issue 12: the table of bad inputs (tests/bad_input/cases.tsv), each with its exit status and message.
+add_test(NAME bad_input COMMAND /usr/bin/python3 -B ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_test.py $<TARGET_FILE:capsim>)
+set_tests_properties(bad_input PROPERTIES LABELS bad_input TIMEOUT 900)
