@@ -138,8 +138,10 @@ TEST(DesignCommand, UnreachableTargetIsReportedAfterTheBracketSearch) {
 // stops after the bound runs and says that they held their load unbroken.
 TEST(DesignCommand, RunsThatNeverRuptureAreNamed) {
   const fs::path dir = fresh("short");
-  const Result d = run_capsim(std::string("design ") + kScene +
-                              " --set run.end_displacement=0.03 --target-peak-force 1e-4 --free E --bounds E=3e6:1e7 "
+  std::string short_scene = kScene;  // the same key twice would be an error: replace it
+  short_scene.replace(short_scene.find("run.end_displacement=0.12"), 25, "run.end_displacement=0.03");
+  const Result d = run_capsim("design " + short_scene +
+                              " --target-peak-force 1e-4 --free E --bounds E=3e6:1e7 "
                               "--noise-runs 0 -o " + dir.string());
   EXPECT_EQ(d.exit_code, 3) << d.output;
   EXPECT_NE(d.output.find("the runs that decide the bracket gave no usable result"), std::string::npos) << d.output;

@@ -30,6 +30,18 @@ SceneConfig scene(const std::vector<std::string>& sets) {
   return load_scene_config(src);
 }
 
+// A scene file holding `file_keys` ("section.key=value"), with `sets` given as --set on top.
+SceneConfig scene_file_with(const std::vector<std::string>& file_keys, const std::vector<std::string>& sets) {
+  std::string ini = "[shell]\n";
+  for (const auto& kv : file_keys) {
+    const auto dot = kv.find('.'), eq = kv.find('=');
+    ini += "[" + kv.substr(0, dot) + "]\n" + kv.substr(dot + 1, eq - dot - 1) + " = " + kv.substr(eq + 1) + "\n";
+  }
+  ConfigSource src = ConfigSource::from_text(ini, "test.ini");
+  for (const auto& s : sets) src.apply_override(s);
+  return load_scene_config(src);
+}
+
 // A run directory with the given summary and plate-force rows (displacement fraction, force).
 std::filesystem::path fake_run(const std::string& name, const nlohmann::json& summary,
                                const std::vector<std::pair<double, double>>& rows) {
@@ -94,9 +106,8 @@ TEST(DesignInputs, YoungsModulusBecomesTheScenesKey) {
   const double E = 5.5e6;
   for (const auto& base : {std::vector<std::string>{}, {"shell.spring_constant=14"}, {"shell.youngs_modulus=3e6"}}) {
     const SceneConfig c = scene(base);
-    std::vector<std::string> sets = base;
-    for (const auto& s : overrides_for(e, E, c)) sets.push_back(s);
-    const SceneConfig run = scene(sets);  // must not contradict the scene's own key
+    // The design's --set on top of the scene file's own key: must not contradict it.
+    const SceneConfig run = scene_file_with(base, overrides_for(e, E, c));
     EXPECT_NEAR(run.shell.kb(), spring_constant_from_modulus(E, run.capsule.thickness(), run.shell.layers), 1e-12);
     EXPECT_NEAR(scene_value(e, run), E, 1e-6);
   }
