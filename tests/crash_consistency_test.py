@@ -27,7 +27,7 @@ import tempfile
 import h5py
 import numpy as np
 
-SCENE = ["--set", "lattice.spacing=2e-6", "--set", "plates.speed=2", "--set", "shell.break_ratio=1.03",
+SCENE = ["--defaults", "--set", "lattice.spacing=2e-6", "--set", "plates.speed=2", "--set", "shell.break_ratio=1.03",
          "--set", "run.max_steps=240", "--set", "output.frame_interval=2e-8",
          "--set", "output.observable_interval=5e-9", "--threads", "2", "--quiet"]
 SYSCALLS = ["pwrite64", "write", "fsync", "rename"]

@@ -23,7 +23,7 @@ namespace {
 // 1.03 so it breaks at about 9 % of H0; fine observable rows so the sampled
 // peak is close to the true one. A run takes a few seconds on one core.
 const char* kScene =
-    "--set lattice.spacing=2.0e-6 --set fluid.enabled=false --set plates.model=wall "
+    "--defaults --set lattice.spacing=2.0e-6 --set fluid.enabled=false --set plates.model=wall "
     "--set shell.break_ratio=1.03 --set run.end_displacement=0.12 --set output.observable_interval=1e-7 "
     "--set output.frame_interval=1e-5";
 
@@ -138,8 +138,10 @@ TEST(DesignCommand, UnreachableTargetIsReportedAfterTheBracketSearch) {
 // stops after the bound runs and says that they held their load unbroken.
 TEST(DesignCommand, RunsThatNeverRuptureAreNamed) {
   const fs::path dir = fresh("short");
-  const Result d = run_capsim(std::string("design ") + kScene +
-                              " --set run.end_displacement=0.03 --target-peak-force 1e-4 --free E --bounds E=3e6:1e7 "
+  std::string short_scene = kScene;  // the same key twice would be an error: replace it
+  short_scene.replace(short_scene.find("run.end_displacement=0.12"), 25, "run.end_displacement=0.03");
+  const Result d = run_capsim("design " + short_scene +
+                              " --target-peak-force 1e-4 --free E --bounds E=3e6:1e7 "
                               "--noise-runs 0 -o " + dir.string());
   EXPECT_EQ(d.exit_code, 3) << d.output;
   EXPECT_NE(d.output.find("the runs that decide the bracket gave no usable result"), std::string::npos) << d.output;
@@ -169,7 +171,7 @@ TEST(DesignCommand, BadInputStopsBeforeAnyRun) {
   };
   for (const auto& c : cases) {
     const fs::path dir = fresh("bad");
-    const Result d = run_capsim("design " + c.args + " -o " + dir.string());
+    const Result d = run_capsim("design --defaults " + c.args + " -o " + dir.string());
     EXPECT_EQ(d.exit_code, 2) << c.args << "\n" << d.output;
     EXPECT_NE(d.output.find(c.message), std::string::npos) << c.args << "\n" << d.output;
     EXPECT_FALSE(fs::exists(dir)) << c.args;
@@ -178,7 +180,7 @@ TEST(DesignCommand, BadInputStopsBeforeAnyRun) {
   const fs::path dir = fresh("taken");
   fs::create_directories(dir);
   std::ofstream(dir / "design.json") << "{}";
-  const Result d = run_capsim("design --target-peak-force 1e-5 -o " + dir.string());
+  const Result d = run_capsim("design --defaults --target-peak-force 1e-5 -o " + dir.string());
   EXPECT_EQ(d.exit_code, 2);
   EXPECT_NE(d.output.find("already holds a design"), std::string::npos) << d.output;
 }
