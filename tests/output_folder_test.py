@@ -50,6 +50,20 @@ def start_long(capsim, out):
     return proc
 
 
+def block(path):
+    """A folder where the run writes a temporary file; the run may be writing
+    that very file at this instant, so wait until its rename has freed the name."""
+    deadline = time.time() + 60
+    while True:
+        try:
+            os.mkdir(path)
+            return
+        except FileExistsError:
+            if time.time() > deadline:
+                sys.exit("FAIL: %s stayed in the way for a minute" % path)
+            time.sleep(0.001)
+
+
 def stop(proc):
     proc.send_signal(signal.SIGINT)
     err = proc.communicate(timeout=300)[1]
@@ -108,7 +122,7 @@ def test_concurrent_runs(capsim, tmp):
 def test_unwritable_files(capsim, tmp):
     out = os.path.join(tmp, "nosummary")
     proc = start_long(capsim, out)
-    os.mkdir(os.path.join(out, "summary.json.tmp"))  # a folder in the way of the summary's temporary
+    block(os.path.join(out, "summary.json.tmp"))  # a folder in the way of the summary's temporary
     rc, err = stop(proc)
     check(rc == 3 and "summary.json.tmp" in err and "cannot create" in err,
           "a summary.json that cannot be written: exit 3, naming the file", "exit %d: %s" % (rc, err))
@@ -118,7 +132,7 @@ def test_unwritable_files(capsim, tmp):
 
     out = os.path.join(tmp, "noxdmf")
     proc = start_long(capsim, out)
-    os.mkdir(os.path.join(out, "run.xdmf.tmp"))  # the next frame's XDMF cannot be written
+    block(os.path.join(out, "run.xdmf.tmp"))  # the next frame's XDMF cannot be written
     err = proc.communicate(timeout=300)[1]
     check(proc.returncode == 3 and "run.xdmf.tmp" in err, "a run.xdmf that cannot be written stops the run: exit 3",
           "exit %d: %s" % (proc.returncode, err))

@@ -219,6 +219,24 @@ def convergence_section(a):
     return L + read_md(table) + [""]
 
 
+def readings_section(a):
+    """Which reading of the paper reproduces it, when the readings study has
+    been made (`make -C paper readings`, scripts/readings.py)."""
+    L = ["## Which reading reproduces the paper", ""]
+    table = os.path.join(a.figdir, "readings.md")
+    if not os.path.exists(table):
+        return L + ["Not made for this report: `make -C paper%s readings`." % (" QUICK=1" if a.mode == "quick" else ""),
+                    ""]
+    body = read_md(table)[1:]  # its own title dropped
+    L += ["Every claim under every reading of the paper's gaps (`paper/readings.tsv`; \"broke\" is the rupture "
+          "and C2/C4 the breaking load under every reading, `reference_data/README.md`). Grid claims (C5-C9) "
+          "need the 3 x 3 grid, which only the literal reading has here (\"-\": not run).", ""]
+    L += body + ["", "![readings](%s/readings.png)" % a.figdir, "",
+                 "Force curves of the readings against the paper's two stated breaking points. PDF: "
+                 "`paper/%s/readings.pdf`." % a.figdir, ""]
+    return L
+
+
 def build_md(a, res, runs, pv):
     quick = a.mode == "quick"
     npass = sum(r["result"] == "pass" for r in res)
@@ -285,6 +303,7 @@ def build_md(a, res, runs, pv):
     L.append("")
     L += read_md(os.path.join(a.figdir, "table2.md"))
     L.append("")
+    L += readings_section(a)
     L += convergence_section(a)
     L.append("## Runs and run times")
     L.append("")

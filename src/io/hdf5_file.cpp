@@ -81,7 +81,11 @@ Handle open_file_readonly(const std::string& path) {
   if (id < 0) {
     // A run still appending, or one killed while it did, keeps its file
     // marked as open by a single writer: readable as a SWMR reader.
+    // A SWMR reader retries a metadata read whose checksum fails, sleeping
+    // between tries (for a writer still at work); a torn or truncated file
+    // would keep it waiting: one try is enough for a file nobody writes.
     Handle fapl = latest_format_access();
+    H5Pset_metadata_read_attempts(fapl.id(), 1);
     id = H5Fopen(path.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, fapl.id());
   }
   return {check(id, path + ": not a readable HDF5 run file"), H5Fclose};
