@@ -43,6 +43,13 @@ add_test(NAME output_folder COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}
 add_test(NAME paper_quick COMMAND make -C ${PROJECT_SOURCE_DIR}/paper QUICK=1 CAPSIM=$<TARGET_FILE:capsim> -j2 all)
 set_tests_properties(paper_quick PROPERTIES TIMEOUT 1500)
 
+# The readings study end to end at the reduced resolution, on its three cheapest readings (the whole
+# study, QUICK, is 13 CPU minutes: make -C paper QUICK=1 readings; ARTIFACT.md).
+add_test(NAME paper_readings_quick
+         COMMAND make -C ${PROJECT_SOURCE_DIR}/paper QUICK=1 CAPSIM=$<TARGET_FILE:capsim> -j2 readings
+                 "READINGS=plate-1 c0-110-plate-1 c0-1100-plate-1")
+set_tests_properties(paper_readings_quick PROPERTIES TIMEOUT 1200 DEPENDS paper_quick LABELS "paper;slow")
+
 # The speed-against-error study's metrics on synthetic runs, and the presets against their study points.
 add_test(NAME convergence_metrics COMMAND /usr/bin/python3 -B ${CMAKE_CURRENT_SOURCE_DIR}/convergence_metrics_test.py
                                           $<TARGET_FILE:capsim>)
