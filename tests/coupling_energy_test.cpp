@@ -24,23 +24,15 @@
 #include "scene/scene.hpp"
 #include "simulation/simulation.hpp"
 #include "sph/tait_eos.hpp"
+#include "energy_support.hpp"
 #include "test_support.hpp"
 
 using namespace capsim;
 
 namespace {
 
-double fluid_internal_energy(const Simulation& sim) {
-  const ParticleSystem& p = sim.particles();
-  const TaitEOS eos(sim.config().fluid.rest_density, sim.config().fluid.sound_speed);
-  double e = 0;
-  for (auto i = p.fluid.begin; i < p.fluid.end; ++i)
-    if (p.active[i]) e += p.mass[i] * eos.specific_internal_energy(p.density[i]);
-  return e;
-}
-
 double total_energy(Simulation& sim) {
-  return sim.kinetic_energy() + sim.potential_energy() + fluid_internal_energy(sim);
+  return sim.kinetic_energy() + sim.potential_energy() + test::fluid_internal_energy(sim);
 }
 
 struct Drift {

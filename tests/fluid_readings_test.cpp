@@ -11,6 +11,7 @@
 #include "simulation/simulation.hpp"
 #include "sph/lucy_kernel.hpp"
 #include "sph/quadric_kernel.hpp"
+#include "kernel_support.hpp"
 #include "test_support.hpp"
 
 using namespace capsim;
@@ -34,13 +35,7 @@ double central_density(const Simulation& sim) {
 TEST(QuadricKernel, IntegratesToOneAndVanishesAtSupport) {
   const double h = 1.9e-6;
   const QuadricKernel w(h);
-  const int n = 20000;
-  double sum = 0;
-  for (int k = 0; k < n; ++k) {
-    const double r = (k + 0.5) * h / n;
-    sum += 4 * M_PI * r * r * w.value(r) * h / n;
-  }
-  EXPECT_NEAR(sum, 1.0, 1e-8);
+  EXPECT_NEAR(test::kernel_integral(w, h), 1.0, 1e-8);
   EXPECT_EQ(w.value(h), 0.0);
   EXPECT_GT(w.value(0.999 * h), 0.0);
   // LAMMPS's form: 2.1541870227 / h^3 (1 - r^2/h^2)^4.

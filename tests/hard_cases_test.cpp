@@ -21,6 +21,7 @@
 #include "scene/scene.hpp"
 #include "simulation/simulation.hpp"
 #include "sph/tait_eos.hpp"
+#include "energy_support.hpp"
 #include "test_support.hpp"
 
 using namespace capsim;
@@ -42,19 +43,9 @@ struct Outcome {
   double pe0 = 0;          // J
 };
 
-// sum m u(rho) of the fluid (sph/tait_eos.hpp), J.
-double fluid_internal_energy(const Simulation& sim) {
-  const ParticleSystem& p = sim.particles();
-  const TaitEOS eos(sim.config().fluid.rest_density, sim.config().fluid.sound_speed);
-  double e = 0;
-  for (auto i = p.fluid.begin; i < p.fluid.end; ++i)
-    if (p.active[i]) e += p.mass[i] * eos.specific_internal_energy(p.density[i]);
-  return e;
-}
-
 Outcome run_case(Simulation& sim, std::int64_t max_steps) {
   Outcome o;
-  o.pe0 = sim.potential_energy() + fluid_internal_energy(sim);
+  o.pe0 = sim.potential_energy() + test::fluid_internal_energy(sim);
   try {
     while (sim.stop_reason().empty() && o.steps < max_steps) {
       const double z0 = sim.upper_plate().z(), f0 = sim.loads().upper;

@@ -4,21 +4,15 @@
 #include <cmath>
 
 #include "scene/scene.hpp"
+#include "kernel_support.hpp"
 #include "sph/lucy_kernel.hpp"
 
 using capsim::LucyKernel;
 
 TEST(LucyKernel, IntegratesToOne) {
   const double h = 2.3e-6;
-  const LucyKernel w(h);
   // Radial midpoint rule, 4 pi r^2 W(r) dr over [0, h]; exact answer 1.
-  const int n = 20000;
-  double sum = 0;
-  for (int k = 0; k < n; ++k) {
-    const double r = (k + 0.5) * h / n;
-    sum += 4 * M_PI * r * r * w.value(r) * h / n;
-  }
-  EXPECT_NEAR(sum, 1.0, 1e-8);
+  EXPECT_NEAR(capsim::test::kernel_integral(LucyKernel(h), h), 1.0, 1e-8);
 }
 
 TEST(LucyKernel, VanishesAtAndBeyondSupport) {
