@@ -181,7 +181,9 @@ def main():
             rows[cid]["metric"] = cl.FUNCS[cid](runs)[1] if rows[cid]["result"] != "not run" else None
         steps, cpu = cost(runs, r)
         npass = sum(v["result"] == "pass" for v in rows.values())
-        results.append({"reading": r, "runs": runs, "rows": rows, "passed": npass,
+        paper = {c["claim"]: cr.paper_value(pv, c["paper_value_ref"]) for c in claims
+                 if c["claim"] in ("C1", "C2", "C3", "C4")}
+        results.append({"reading": r, "runs": runs, "rows": rows, "passed": npass, "paper": paper,
                         "error": total_error(rows, pv, claims), "steps": steps, "cpu_s": cpu})
     best = sorted(results, key=lambda x: (-x["passed"], x["error"]))[0]
     write_tables(results, best, claims, a)
@@ -210,6 +212,21 @@ def write_tables(results, best, claims, a):
     for res in results:
         lines.append("| %s | %s |" % (res["reading"]["name"], " | ".join(
             res["rows"][c]["capsim"] for c in ("C1", "C2", "C3", "C4"))))
+    lines += ["", "## What no reading reaches", ""]
+    for cid in ids:
+        if any(res["rows"][cid]["result"] == "pass" for res in results):
+            continue
+        ran = [res for res in results if res["rows"][cid]["result"] != "not run"]
+        if cid in ("C1", "C2", "C3", "C4"):
+            best_r = min(ran, key=lambda res: abs((res["rows"][cid].get("metric") or 0) / res["paper"][cid] - 1))
+            v = best_r["rows"][cid].get("metric")
+            lines.append("- %s: closest %s under `%s`, paper %s (%s)." % (
+                cid, "none" if v is None else ("%.3g mN" % (1e3 * v) if cid in ("C2", "C4") else "%.1f %%" % (100 * v)),
+                best_r["reading"]["name"], best_r["rows"][cid].get("paper", "-"),
+                "no reading ruptured" if v is None else "%.2g x the paper's value" % (v / best_r["paper"][cid])))
+        else:
+            lines.append("- %s: fails under all %d readings that ran it; e.g. `%s`: %s." % (
+                cid, len(ran), ran[0]["reading"]["name"], ran[0]["rows"][cid]["capsim"]))
     lines += ["", "## Readings", ""]
     for res in results:
         r = res["reading"]
