@@ -217,6 +217,8 @@ def write_tables(results, best, claims, a):
         if any(res["rows"][cid]["result"] == "pass" for res in results):
             continue
         ran = [res for res in results if res["rows"][cid]["result"] != "not run"]
+        if not ran:
+            continue
         if cid in ("C1", "C2", "C3", "C4"):
             best_r = min(ran, key=lambda res: abs((res["rows"][cid].get("metric") or 0) / res["paper"][cid] - 1))
             v = best_r["rows"][cid].get("metric")
