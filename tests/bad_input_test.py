@@ -151,8 +151,15 @@ def main():
         else:
             raise SystemExit("unknown argument %s\n%s" % (args[i], __doc__))
     cases = [c for c in read_cases(cases_file) if only is None or c["id"] in only]
-    passed, failed = 0, []
+    passed, failed, skipped = 0, [], []
+    # AddressSanitizer reserves terabytes of address space: under it an
+    # address-space limit (ulimit -v) stops the loader, not capsim.
+    sanitized = "ASAN_OPTIONS" in os.environ
     for c in cases:
+        if sanitized and "ulimit -v" in c["command"] + c.get("setup", ""):
+            skipped.append(c["id"])
+            print("skip %s: an address-space limit cannot run under AddressSanitizer" % c["id"])
+            continue
         why = run_case(c, capsim)
         if why is None:
             passed += 1
@@ -171,7 +178,7 @@ def main():
     if OLD:
         missed = [c["id"] for c in cases if c["old"] == "issue12" and c["id"] not in failed]
         print("issue12 cases that pass on this binary (must fail): %s" % (" ".join(missed) or "none"))
-    print("%d passed, %d failed" % (passed, len(failed)))
+    print("%d passed, %d failed" % (passed, len(failed)) + (", %d skipped" % len(skipped) if skipped else ""))
     sys.exit(1 if failed else 0)
 
 
