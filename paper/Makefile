@@ -12,6 +12,12 @@
 #                                          (READINGS="a b": only those readings)
 #   make -C paper preset                   fig4, fig7, fig8, table2, release and the claims under the
 #                                          best reading, PRESET (scenes/$(PRESET)/; part of `all`)
+#   make -C paper compare                  this stage's tables and claims against paper/reference/ within
+#                                          the noise floor (prints what moved; QUICK=1 in CI)
+#   make -C paper reference                keep this stage as the reference (paper/reference/)
+#   make -C paper noise-floor              the noise floor of every value (two more stages; D61)
+#   make -C paper SKIP_READINGS=1          the full report without re-running the readings study
+#                                          (it then shows paper/reference/readings.md)
 #   make -C paper CAPSIM=/abs/path/capsim  another binary (render needs one
 #                                          with the `render` subcommand)
 #
@@ -48,6 +54,21 @@ endif
 # Frames every 1e-5 s = 1 um of plate travel (3.2 % of H0) at 0.1 m/s: enough
 # frames to pick the stages of figs. 5 and 6 (DEVIATIONS.md D14). Output only.
 RUN_SETS := $(RES_SET) --set output.frame_interval=1e-5
+
+# Noise twins (DEVIATIONS.md D53, D61): NOISE=mass or NOISE=epsilon makes the stage again in
+# RUNDIR-noise-NAME and FIGDIR-noise-NAME with one input that every scene file states alike times
+# 1 + 1e-12 (scripts/noise_twin.py); `make noise-floor` makes both and their noise floor.
+NOISE ?=
+ifneq ($(NOISE),)
+  NOISE_SET := $(shell $(PYTHON) -B scripts/noise_twin.py $(NOISE) || echo FAILED)
+  ifeq ($(lastword $(NOISE_SET)),FAILED)
+    $(error NOISE=$(NOISE): no noise twin of that name (scripts/noise_twin.py says why above))
+  endif
+  RUNDIR   := $(RUNDIR)-noise-$(NOISE)
+  FIGDIR   := $(FIGDIR)-noise-$(NOISE)
+  REPORT   := $(REPORT)-noise-$(NOISE)
+  RUN_SETS += $(NOISE_SET)
+endif
 
 REF     := ../reference_data
 SCRIPTS := scripts
@@ -198,7 +219,7 @@ REPORT_INPUTS += $(FIGDIR)/release.png $(PRESET_OUTPUTS)
 # REPORT.md); the QUICK report includes it only when it has been made (CI runs a subset of it apart).
 ifeq ($(QUICK),1)
   REPORT_INPUTS += $(wildcard $(FIGDIR)/readings.md)
-else
+else ifneq ($(SKIP_READINGS),1)
   REPORT_INPUTS += $(FIGDIR)/readings.md
 endif
 
@@ -206,6 +227,38 @@ report: $(REPORT).md
 $(REPORT).md $(REPORT).html &: $(SCRIPTS)/report.py $(COMMON) $(CLAIMDATA) $(REPORT_INPUTS) $(ALLSUMM) DEVIATIONS.md
 	$(PY) $(SCRIPTS)/report.py $(ARGS) --capsim $(CAPSIM) --figdir $(FIGDIR) --out $(REPORT) \
 	  --preset $(PRESET) --preset-runs $(PRESETRUNS) --preset-figdir $(PRESETFIG)
+
+# ----------------------------------------------------- reference outputs
+# paper/reference/ (committed): the last full stage's report with its figures and tables, and for
+# each mode the values of every table cell and claim (MODE/values.json, scripts/reference_values.py)
+# with their noise floor (MODE/noise.json, scripts/noise_floor.py; D61). `make compare` checks a
+# fresh stage against them and prints what moved; `make reference` keeps the current stage as the
+# reference (scripts/keep_reference.py writes the commit and the machine beside it).
+REFOUT     := reference
+REF_VALUES := $(REFOUT)/$(MODE)/values.json
+REF_NOISE  := $(REFOUT)/$(MODE)/noise.json
+VALUES     := $(FIGDIR)/values.json
+
+.PHONY: values compare noise-floor reference
+values: $(VALUES)
+$(VALUES): $(SCRIPTS)/reference_values.py $(COMMON) $(FIGDIR)/claims.json $(FIGDIR)/table1.tsv \
+    $(FIGDIR)/table2.tsv $(PRESETFIG)/claims.json $(PRESETFIG)/table2.tsv
+	$(PY) $(SCRIPTS)/reference_values.py --figdir $(FIGDIR) --preset $(PRESET) --mode $(MODE) --out $@
+
+compare: $(VALUES)
+	$(PY) $(SCRIPTS)/compare.py --mode $(MODE) --fresh $(VALUES) --reference $(REF_VALUES) --noise $(REF_NOISE)
+
+# Two more stages (the twins), each as dear as the stage itself.
+noise-floor: $(VALUES)
+	$(MAKE) NOISE=mass values
+	$(MAKE) NOISE=epsilon values
+	@mkdir -p $(dir $(REF_NOISE))
+	$(PY) $(SCRIPTS)/noise_floor.py --mode $(MODE) --base $(VALUES) \
+	  --twins $(FIGDIR)-noise-mass/values.json $(FIGDIR)-noise-epsilon/values.json --out $(REF_NOISE)
+
+reference: $(VALUES) $(REPORT).md
+	$(PY) $(SCRIPTS)/keep_reference.py --mode $(MODE) --figdir $(FIGDIR) --preset $(PRESET) \
+	  --report $(REPORT).md --runs $(RUNDIR) --preset-runs $(PRESETRUNS) --capsim $(CAPSIM) --out $(REFOUT)
 
 # ------------------------------------------------------------ readings
 # Which reading of the paper's gaps reproduces it (paper/readings.tsv,

@@ -67,7 +67,15 @@ add_test(NAME output_folder COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}
 
 # The paper stage end to end at the reduced resolution (all figures, tables, report).
 add_test(NAME paper_quick COMMAND make -C ${PROJECT_SOURCE_DIR}/paper QUICK=1 CAPSIM=$<TARGET_FILE:capsim> -j2 all)
-set_tests_properties(paper_quick PROPERTIES TIMEOUT 1500)
+set_tests_properties(paper_quick PROPERTIES TIMEOUT 1500 FIXTURES_SETUP paper_quick_stage)
+
+# Its tables and claims against the committed reference (paper/reference/quick/), value by value within
+# the noise floor of each (DEVIATIONS.md D61); prints what moved.
+add_test(NAME paper_compare_quick COMMAND make -s -C ${PROJECT_SOURCE_DIR}/paper QUICK=1 CAPSIM=$<TARGET_FILE:capsim> compare)
+set_tests_properties(paper_compare_quick PROPERTIES TIMEOUT 300 FIXTURES_REQUIRED paper_quick_stage LABELS paper)
+
+# The compare script itself on made-up values: it must report a move beyond the floor and a category change.
+add_test(NAME compare_script COMMAND /usr/bin/python3 -B ${CMAKE_CURRENT_SOURCE_DIR}/compare_script_test.py)
 
 # The readings study end to end at the reduced resolution, on its three cheapest readings (the whole
 # study, QUICK, is 13 CPU minutes: make -C paper QUICK=1 readings; ARTIFACT.md).

@@ -265,7 +265,20 @@ def evaluate(cid, claim, tol, runs, pv):
         "paper": claim["paper_value"], "capsim": text, "difference": diff,
         "tolerance": tol_txt, "tolerance_reason": tol["reason"],
         "result": "pass" if ok else "FAIL", "deviations": NEEDS[cid][1], "note": note,
+        "value": metric_value(metric),
     }
+
+
+def metric_value(metric):
+    """The claim's metric as JSON (a number, a list, a truth value or None), unrounded, for
+    `make compare` (scripts/compare.py)."""
+    if isinstance(metric, (list, tuple)):
+        return [metric_value(m) for m in metric]
+    if hasattr(metric, "item"):  # a numpy scalar
+        metric = metric.item()
+    if isinstance(metric, bool) or metric is None:
+        return metric
+    return float(metric) if isinstance(metric, (int, float)) else str(metric)
 
 
 def main():

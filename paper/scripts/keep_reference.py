@@ -1,0 +1,97 @@
+#!/usr/bin/python3
+"""`make -C paper reference`: keeps the current paper stage as the reference
+outputs in paper/reference/ (committed, D61).
+
+Always: MODE/values.json (every table value and claim, scripts/reference_values.py)
+and MODE/provenance.md (the commit, the binary, the machine, the date, the
+runs' CPU time). At the paper's resolution also the report (reference/REPORT.md)
+with every image it shows (under reference/figures/, as the report links them,
+so they resolve in the repository) and the tables as Markdown and TSV.
+
+usage: keep_reference.py --mode M --figdir D --preset P --report REPORT.md --runs R
+                         --preset-runs PR --capsim CAPSIM --out reference
+"""
+import argparse
+import datetime
+import os
+import re
+import shutil
+import subprocess
+
+import capsim_runs as cr
+import report
+
+TABLES = ["table1.md", "table1.tsv", "table2.md", "table2.tsv", "claims.tsv", "claims.json"]
+PRESET_TABLES = ["table2.md", "table2.tsv", "claims.tsv", "claims.json"]
+
+
+def git(*args):
+    r = subprocess.run(["git", "-C", report.REPO] + list(args), stdout=subprocess.PIPE,
+                       stderr=subprocess.DEVNULL, universal_newlines=True)
+    return r.stdout.strip() if r.returncode == 0 else None
+
+
+def cpu_seconds(rundir, names):
+    """Thread-seconds of the runs (wall time x threads, from summary.json)."""
+    total = 0.0
+    for n in names:
+        s = cr.Run(rundir, n).summary
+        total += s["wall_seconds"] * s["threads"]
+    return total
+
+
+def provenance(a):
+    head = git("rev-parse", "HEAD") or "unknown (not a git checkout)"
+    dirty = git("status", "--porcelain", "--untracked-files=no")
+    lines = ["# Reference outputs (%s): where they come from" % a.mode, "",
+             "- made: %s by `make -C paper%s reference`" % (
+                 datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
+                 " QUICK=1" if a.mode == "quick" else ""),
+             "- commit: %s%s" % (head, " with uncommitted changes to: " + ", ".join(
+                 sorted({l[3:] for l in dirty.splitlines()})) if dirty else ""),
+             "- runs: CPU time %.0f s (literal stage) + %.0f s (preset %s), one thread a run" % (
+                 cpu_seconds(a.runs, cr.ALL_RUNS), cpu_seconds(a.preset_runs, cr.ALL_RUNS), a.preset)]
+    lines += ["- %s: %s" % kv for kv in report.machine(a.capsim)]
+    return "\n".join(lines) + "\n"
+
+
+def report_images(path):
+    with open(path) as f:
+        return re.findall(r"!\[[^\]]*\]\(([^)]+)\)", f.read())
+
+
+def keep_full(a):
+    """The report and what it shows, under OUT with the report's own relative links."""
+    base = os.path.dirname(os.path.abspath(a.report))
+    for img in report_images(a.report):
+        if os.path.isabs(img) or img.startswith(".."):
+            cr.die("%s links %s, outside the paper folder; it would not resolve under %s" % (a.report, img, a.out))
+        dst = os.path.join(a.out, img)
+        os.makedirs(os.path.dirname(dst), exist_ok=True)
+        shutil.copyfile(os.path.join(base, img), dst)
+    shutil.copyfile(a.report, os.path.join(a.out, "REPORT.md"))
+    rel = os.path.relpath(a.figdir, base)
+    for sub, names in (("", TABLES), (a.preset, PRESET_TABLES)):
+        for n in names:
+            dst = os.path.join(a.out, rel, sub, n)
+            os.makedirs(os.path.dirname(dst), exist_ok=True)
+            shutil.copyfile(os.path.join(a.figdir, sub, n), dst)
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    for k in ("--mode", "--figdir", "--preset", "--report", "--runs", "--preset-runs", "--capsim", "--out"):
+        p.add_argument(k, required=True)
+    a = p.parse_args()
+    d = os.path.join(a.out, a.mode)
+    os.makedirs(d, exist_ok=True)
+    shutil.copyfile(os.path.join(a.figdir, "values.json"), os.path.join(d, "values.json"))
+    with open(os.path.join(d, "provenance.md"), "w") as f:
+        f.write(provenance(a))
+    if a.mode == "full":
+        keep_full(a)
+    print("kept the %s stage as the reference in %s" % (a.mode, a.out))
+
+
+if __name__ == "__main__":
+    main()
