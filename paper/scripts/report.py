@@ -29,6 +29,19 @@ def sh(cmd):
         return "unavailable (%s)" % e
 
 
+REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+
+
+READINGS_KEPT = os.path.join(REPO, "paper", "reference", "readings.md")
+
+
+def shown_path(path):
+    """A path as the report prints it: relative to the repository root, never this machine's
+    absolute path (a binary outside the repository shows as its name only)."""
+    rel = os.path.relpath(os.path.abspath(path), REPO)
+    return os.path.basename(path) + " (outside the repository)" if rel.startswith("..") else rel
+
+
 def machine(capsim):
     info = []
     info.append(("logical CPUs (nproc)", sh(["nproc"])))
@@ -57,7 +70,7 @@ def machine(capsim):
     except OSError:
         pass
     info.append(("operating system", "%s, kernel %s" % (osname, platform.release())))
-    info.append(("capsim", "%s (%s)" % (sh([capsim, "--version"]), capsim)))
+    info.append(("capsim", "%s (%s)" % (sh([capsim, "--version"]), shown_path(capsim))))
     cache = os.path.join(os.path.dirname(capsim), "CMakeCache.txt")
     comp = None
     if os.path.exists(cache):
@@ -72,7 +85,7 @@ def machine(capsim):
                 sh([vals["CMAKE_CXX_COMPILER"], "--version"]).splitlines()[0],
                 vals.get("CMAKE_BUILD_TYPE", "?"), vals.get("CMAKE_CXX_FLAGS", ""),
                 vals.get("CMAKE_CXX_FLAGS_RELEASE", "") if vals.get("CMAKE_BUILD_TYPE") == "Release" else "",
-                os.path.relpath(cache) if not os.path.relpath(cache).startswith("..") else os.path.abspath(cache))
+                shown_path(cache))
     if comp is None:
         comp = "%s (g++ on PATH; the binary's own compiler is not recorded next to it)" % \
             sh(["g++", "--version"]).splitlines()[0]
@@ -225,7 +238,13 @@ def readings_section(a):
     been made (`make -C paper readings`, scripts/readings.py)."""
     L = ["## Which reading reproduces the paper", ""]
     table = os.path.join(a.figdir, "readings.md")
-    if not os.path.exists(table):
+    kept = READINGS_KEPT if a.mode == "full" else None
+    if not os.path.exists(table) and kept and os.path.exists(kept):
+        table = kept
+        L += ["Not re-run for this report (`make -C paper SKIP_READINGS=1`; the study is 4.2 CPU hours): the "
+              "table is the last full readings study, kept in `paper/reference/readings.md` "
+              "(paper/reference/README.md says which commit made it).", ""]
+    elif not os.path.exists(table):
         return L + ["Not made for this report: `make -C paper%s readings`." % (" QUICK=1" if a.mode == "quick" else ""),
                     ""]
     body = ["#" + l if l.startswith("## ") else l for l in read_md(table)[1:]]  # its title dropped, its sections nested
@@ -233,9 +252,11 @@ def readings_section(a):
           "and C2/C4 the breaking load under every reading, `reference_data/README.md`). Grid claims (C5-C9) "
           "need the 3 x 3 grid, run for the literal reading and the readings whose runs are cheap enough "
           "(capsules G in `paper/readings.tsv`; \"-\": not run).", ""]
-    L += body + ["", "![readings](%s/readings.png)" % a.figdir, "",
-                 "Force curves of the readings against the paper's two stated breaking points. PDF: "
-                 "`paper/%s/readings.pdf`." % a.figdir, ""]
+    L += body + [""]
+    if os.path.exists(os.path.join(a.figdir, "readings.png")):
+        L += ["![readings](%s/readings.png)" % a.figdir, "",
+              "Force curves of the readings against the paper's two stated breaking points. PDF: "
+              "`paper/%s/readings.pdf`." % a.figdir, ""]
     return L
 
 
