@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Generate paper/REPORT.md (QUICK: REPORT-quick.md) and its HTML rendering
-(figures embedded) from the claims, tables, figures and run summaries of the
+(python3-markdown; figures embedded) from the claims, tables, figures and run summaries of the
 paper stage. Never edit the output by hand: `make -C paper report`.
 
 Machine facts are read when the report is generated (nproc, /proc/cpuinfo,
@@ -14,6 +14,8 @@ import os
 import platform
 import re
 import subprocess
+
+import markdown  # Debian python3-markdown
 
 import capsim_runs as cr
 import fracture_mode as fm
@@ -352,82 +354,26 @@ def build_md(a, res, runs, pv):
     return L
 
 
-# --------------------------------------------------------- tiny md -> html
-def inline(text, base):
-    t = html.escape(text, quote=False)
-    t = re.sub(r"`([^`]+)`", r"<code>\1</code>", t)
-    t = re.sub(r"\*\*([^*]+)\*\*", r"<strong>\1</strong>", t)
-    t = re.sub(r"(?<![\w*])\*([^*\s][^*]*)\*(?![\w*])", r"<em>\1</em>", t)
-    return t
+# ------------------------------------------------------------ md -> html
+STYLE = ("body{font-family:sans-serif;max-width:1200px;margin:2em auto;padding:0 1em;line-height:1.4}"
+         "table{border-collapse:collapse;font-size:0.85em;margin:1em 0}td,th{border:1px solid #bbb;"
+         "padding:3px 6px;vertical-align:top}th{background:#eee}img{max-width:100%}code{background:#f3f3f3;"
+         "padding:0 2px}")
 
 
-def split_row(line):
-    cells = re.split(r"(?<!\\)\|", line.strip()[1:-1])
-    return [c.strip().replace("\\|", "|") for c in cells]
+def embed_image(match, base):
+    """An <img> of a PNG beside the report, as a data URI: the HTML report is one self-contained file."""
+    with open(os.path.join(base, html.unescape(match.group(2))), "rb") as f:
+        data = base64.b64encode(f.read()).decode()
+    return "%sdata:image/png;base64,%s%s" % (match.group(1), data, match.group(3))
 
 
 def to_html(lines, base, title):
-    out = ["<!DOCTYPE html>", "<html><head><meta charset='utf-8'><title>%s</title>" % html.escape(title),
-           "<style>body{font-family:sans-serif;max-width:1200px;margin:2em auto;padding:0 1em;line-height:1.4}"
-           "table{border-collapse:collapse;font-size:0.85em;margin:1em 0}td,th{border:1px solid #bbb;"
-           "padding:3px 6px;vertical-align:top}th{background:#eee}img{max-width:100%}code{background:#f3f3f3;"
-           "padding:0 2px}</style></head><body>"]
-    i = 0
-    para = []
-
-    def flush():
-        if para:
-            out.append("<p>%s</p>" % inline(" ".join(para), base))
-            del para[:]
-
-    while i < len(lines):
-        ln = lines[i]
-        if not ln.strip():
-            flush()
-            i += 1
-            continue
-        m = re.match(r"^(#+)\s+(.*)$", ln)
-        if m:
-            flush()
-            n = len(m.group(1))
-            out.append("<h%d>%s</h%d>" % (n, inline(m.group(2), base), n))
-            i += 1
-            continue
-        m = re.match(r"^!\[([^\]]*)\]\(([^)]+)\)$", ln.strip())
-        if m:
-            flush()
-            path = os.path.join(base, m.group(2))
-            with open(path, "rb") as f:
-                data = base64.b64encode(f.read()).decode()
-            out.append("<p><img alt='%s' src='data:image/png;base64,%s'></p>" % (html.escape(m.group(1)), data))
-            i += 1
-            continue
-        if ln.startswith("|"):
-            flush()
-            rows = []
-            while i < len(lines) and lines[i].startswith("|"):
-                rows.append(lines[i])
-                i += 1
-            out.append("<table>")
-            hdr = split_row(rows[0])
-            out.append("<tr>" + "".join("<th>%s</th>" % inline(c, base) for c in hdr) + "</tr>")
-            for r in rows[2:]:
-                out.append("<tr>" + "".join("<td>%s</td>" % inline(c, base) for c in split_row(r)) + "</tr>")
-            out.append("</table>")
-            continue
-        if ln.startswith("- "):
-            flush()
-            out.append("<ul>")
-            while i < len(lines) and lines[i].startswith("- "):
-                out.append("<li>%s</li>" % inline(lines[i][2:], base))
-                i += 1
-            out.append("</ul>")
-            continue
-        para.append(ln)
-        i += 1
-    flush()
-    out.append("</body></html>")
-    return "\n".join(out) + "\n"
+    """The report as HTML, by Debian's python3-markdown (tables extension), images embedded."""
+    body = markdown.markdown("\n".join(lines), extensions=["tables"], output_format="html")
+    body = re.sub(r'(<img[^>]*src=")([^"]+\.png)(")', lambda m: embed_image(m, base), body)
+    return ("<!DOCTYPE html>\n<html><head><meta charset='utf-8'><title>%s</title><style>%s</style></head>"
+            "<body>\n%s\n</body></html>\n" % (html.escape(title), STYLE, body))
 
 
 def main():
