@@ -28,7 +28,7 @@ PRESET_TABLES = ["table2.md", "table2.tsv", "claims.tsv", "claims.json"]
 def git(*args):
     r = subprocess.run(["git", "-C", report.REPO] + list(args), stdout=subprocess.PIPE,
                        stderr=subprocess.DEVNULL, universal_newlines=True)
-    return r.stdout.strip() if r.returncode == 0 else None
+    return r.stdout.rstrip("\n") if r.returncode == 0 else None
 
 
 def cpu_seconds(rundir, names):
@@ -41,7 +41,7 @@ def cpu_seconds(rundir, names):
 
 
 def provenance(a):
-    head = git("rev-parse", "HEAD") or "unknown (not a git checkout)"
+    head = (git("rev-parse", "HEAD") or "unknown (not a git checkout)").strip()
     dirty = git("status", "--porcelain", "--untracked-files=no")
     lines = ["# Reference outputs (%s): where they come from" % a.mode, "",
              "- made: %s by `make -C paper%s reference`" % (
@@ -49,7 +49,8 @@ def provenance(a):
                  " QUICK=1" if a.mode == "quick" else ""),
              "- commit: %s%s" % (head, " with uncommitted changes to: " + ", ".join(
                  sorted({l[3:] for l in dirty.splitlines()})) if dirty else ""),
-             "- runs: CPU time %.0f s (literal stage) + %.0f s (preset %s), one thread a run" % (
+             "- runs: %.0f s (literal stage) + %.0f s (preset %s) of run time, one thread a run (wall time "
+             "as measured, so longer on a shared machine: see the load average below)" % (
                  cpu_seconds(a.runs, cr.ALL_RUNS), cpu_seconds(a.preset_runs, cr.ALL_RUNS), a.preset)]
     lines += ["- %s: %s" % kv for kv in report.machine(a.capsim)]
     return "\n".join(lines) + "\n"
