@@ -13,6 +13,7 @@ usage: keep_reference.py --mode M --figdir D --preset P --report REPORT.md --run
 """
 import argparse
 import datetime
+import hashlib
 import os
 import re
 import shutil
@@ -52,6 +53,8 @@ def provenance(a):
              "- runs: %.0f s (literal stage) + %.0f s (preset %s) of run time, one thread a run (wall time "
              "as measured, so longer on a shared machine: see the load average below)" % (
                  cpu_seconds(a.runs, cr.ALL_RUNS), cpu_seconds(a.preset_runs, cr.ALL_RUNS), a.preset)]
+    with open(a.capsim, "rb") as f:
+        lines.append("- binary sha256: %s" % hashlib.sha256(f.read()).hexdigest())
     lines += ["- %s: %s" % kv for kv in report.machine(a.capsim)]
     return "\n".join(lines) + "\n"
 
