@@ -19,11 +19,14 @@ import re
 import shutil
 import subprocess
 
+from PIL import Image  # Debian python3-pil (matplotlib's own dependency)
+
 import capsim_runs as cr
 import report
 
 TABLES = ["table1.md", "table1.tsv", "table2.md", "table2.tsv", "claims.tsv", "claims.json"]
 PRESET_TABLES = ["table2.md", "table2.tsv", "claims.tsv", "claims.json"]
+REFERENCE_WIDTH = 1400  # px, of the committed figures
 
 
 def git(*args):
@@ -64,6 +67,15 @@ def report_images(path):
         return re.findall(r"!\[[^\]]*\]\(([^)]+)\)", f.read())
 
 
+def small_png(src, dst, width=REFERENCE_WIDTH):
+    """A repository copy of a figure: at most WIDTH pixels wide, 256 colours (a tenth to a third of
+    the size; the stage's own PNGs and PDFs stay full size)."""
+    im = Image.open(src).convert("RGB")
+    if im.width > width:
+        im = im.resize((width, round(im.height * width / im.width)), Image.Resampling.LANCZOS)
+    im.quantize(colors=256, method=Image.Quantize.MEDIANCUT).save(dst, "PNG", optimize=True)
+
+
 def keep_full(a):
     """The report and what it shows, under OUT with the report's own relative links."""
     base = os.path.dirname(os.path.abspath(a.report))
@@ -72,7 +84,7 @@ def keep_full(a):
             cr.die("%s links %s, outside the paper folder; it would not resolve under %s" % (a.report, img, a.out))
         dst = os.path.join(a.out, img)
         os.makedirs(os.path.dirname(dst), exist_ok=True)
-        shutil.copyfile(os.path.join(base, img), dst)
+        small_png(os.path.join(base, img), dst)
     shutil.copyfile(a.report, os.path.join(a.out, "REPORT.md"))
     rel = os.path.relpath(a.figdir, base)
     for sub, names in (("", TABLES), (a.preset, PRESET_TABLES)):
