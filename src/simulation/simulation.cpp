@@ -208,13 +208,13 @@ std::size_t Simulation::compute_forces(std::uint32_t terms, const BondBreakRule*
   return broke;
 }
 
-double Simulation::potential_energy() {
+double Simulation::potential_energy(std::uint32_t terms) {
   acc_.track_energy = true;
-  compute_forces();
+  compute_forces(terms);
   acc_.track_energy = false;
   double gravity = 0;
   const ParticleSystem& p = scene_.particles;
-  if (config_.settle.gravity > 0)
+  if (config_.settle.gravity > 0 && (terms & kTermGravity))
     for (auto i = p.fluid.begin; i < p.shell.end; ++i) gravity += p.mass[i] * config_.settle.gravity * p.position[i].z();
   return acc_.potential_energy + gravity;
 }

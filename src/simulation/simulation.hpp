@@ -45,7 +45,9 @@ class Simulation {
 
   // Forces of the chosen terms at the current state (diagnostics, tests).
   void compute_forces(std::uint32_t terms = kAllTerms);
-  double potential_energy();  // J, all terms (recomputes forces)
+  // J, of the chosen terms (recomputes their forces). The SPH fluid's internal
+  // energy sum m u(rho) is not in it (tests/energy_support.hpp adds it).
+  double potential_energy(std::uint32_t terms = kAllTerms);
   double kinetic_energy() const;
 
   const SceneConfig& config() const { return config_; }
@@ -57,6 +59,10 @@ class Simulation {
   const UpperPlate& upper_plate() const { return plate_; }
   const PlateLoads& loads() const { return loads_; }
   const NeighborLists& neighbors() const { return neighbors_; }
+  // N/m per particle, the stiffness sums of the last force evaluation (adaptive dt only).
+  const std::vector<double>& stiffness() const { return stiffness_; }
+  // m/s per particle, the predicted v(t+dt) the viscous terms read.
+  const std::vector<Vec3>& velocity_estimate() const { return velocity_estimate_; }
   bool has_fluid_solver() const { return sph_ != nullptr; }
   const StageTimes& times() const { return times_; }
   StageTimes& times() { return times_; }
