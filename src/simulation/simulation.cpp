@@ -194,7 +194,8 @@ std::size_t Simulation::compute_forces(std::uint32_t terms, const BondBreakRule*
   lap(times_.repulsion);
 
   if (config_.settle.gravity > 0 && (terms & kTermGravity))
-    for (auto i = p.fluid.begin; i < p.shell.end; ++i) p.force[i].z() -= p.mass[i] * config_.settle.gravity;
+    for (auto i = p.fluid.begin; i < p.shell.end; ++i)
+      if (p.active[i]) p.force[i].z() -= p.mass[i] * config_.settle.gravity;
   loads_ = PlateLoads{};
   if (analytic) {
     loads_ = {walls.on_upper, walls.on_lower, walls.stiffness_upper};
@@ -215,7 +216,8 @@ double Simulation::potential_energy(std::uint32_t terms) {
   double gravity = 0;
   const ParticleSystem& p = scene_.particles;
   if (config_.settle.gravity > 0 && (terms & kTermGravity))
-    for (auto i = p.fluid.begin; i < p.shell.end; ++i) gravity += p.mass[i] * config_.settle.gravity * p.position[i].z();
+    for (auto i = p.fluid.begin; i < p.shell.end; ++i)
+      if (p.active[i]) gravity += p.mass[i] * config_.settle.gravity * p.position[i].z();
   return acc_.potential_energy + gravity;
 }
 
