@@ -3,7 +3,10 @@ file(GLOB CAPSIM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_te
 if(NOT TARGET capsim_render)
   list(FILTER CAPSIM_TEST_SOURCES EXCLUDE REGEX "render_[^/]*_test\\.cpp$")
 endif()
-add_executable(capsim_tests ${CAPSIM_TEST_SOURCES})
+# tests/oracle/: the reference oracle (O(N^2), serial) that oracle_test.cpp compares the fast path with.
+file(GLOB CAPSIM_ORACLE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/oracle/*.cpp)
+add_executable(capsim_tests ${CAPSIM_TEST_SOURCES} ${CAPSIM_ORACLE_SOURCES})
+target_include_directories(capsim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(capsim_tests PRIVATE capsim_core GTest::gtest GTest::gtest_main)
 if(TARGET capsim_render)
   target_link_libraries(capsim_tests PRIVATE capsim_render)

@@ -1,0 +1,89 @@
+#pragma once
+// The reference oracle (tracker #13, item 4; the OpenMM pattern): every force
+// term of capsim written as the plainest O(N^2) serial loop over all particle
+// pairs (or all bonds), with no neighbour list, cell grid, thread, buffer or
+// fusion, and the formulas written out again from the evaluator headers
+// (sph/lucy_kernel.hpp, sph/quadric_kernel.hpp, sph/tait_eos.hpp,
+// sph/artificial_viscosity.hpp, sph/sph_fluid.hpp, lsm/harmonic_bond.hpp,
+// repulsion/repulsive_pair.hpp, repulsion/repulsive_wall.hpp,
+// repulsion/wall_repulsion.hpp, coupling/fluid_solid_coupling.hpp,
+// integrate/timestep_control.hpp), not calling them: the oracle checks the
+// evaluators as well as the loops.
+//
+// Pair criteria are written r^2 < c^2, with r^2 = |x_i - x_j|^2 as Eigen
+// computes it: the same condition as r < c, with the same tie-break when a
+// pair sits exactly at the cutoff to the last bit (the scene builder puts the
+// plates at exactly sigma from the poles, so such pairs exist).
+//
+// Each term returns the force on every particle, the stiffness sums the
+// adaptive dt reads (N/m, sum over the particle's pairs of |d2U/dr2|), the
+// energy the fast path tallies, and the scales the comparison tolerances are
+// relative to (see oracle_test.cpp).
+#include <cstdint>
+#include <vector>
+
+#include "common/vec3.hpp"
+#include "config/scene_config.hpp"
+#include "lsm/bond_network.hpp"
+#include "particles/particle_system.hpp"
+
+namespace capsim::oracle {
+
+// Everything a force evaluation reads, and nothing derived by the fast path.
+struct State {
+  const SceneConfig& config;
+  const ParticleSystem& particles;     // positions, kinds, masses, active flags
+  const std::vector<Vec3>& velocity;   // m/s, the velocity estimate the viscous terms read
+  const BondNetwork& bonds;            // bond list with its break record
+  double lower_plate_z = 0;            // m, contact planes (analytic walls)
+  double upper_plate_z = 0;            // m
+};
+
+struct Term {
+  std::vector<Vec3> force;         // N
+  std::vector<double> stiffness;   // N/m
+  double energy = 0;               // J
+  // Tolerance scales: per particle, the sum over its pairs of the magnitudes
+  // of the parts each pair force (N) and stiffness (N/m) is computed from;
+  // the same for the energy (J). A value that is a difference of larger
+  // numbers can only be as exact as those numbers.
+  std::vector<double> force_scale, stiffness_scale;
+  double energy_scale = 0;
+  // Analytic walls: z force of the particles on each plate, and the upper plate's contact stiffness.
+  double on_upper = 0, on_lower = 0, upper_stiffness = 0;
+  double on_upper_scale = 0, on_lower_scale = 0, upper_stiffness_scale = 0;
+
+  explicit Term(std::size_t n) : force(n, Vec3::Zero()), stiffness(n, 0.0), force_scale(n, 0.0), stiffness_scale(n, 0.0) {}
+  void add(const Term& o);
+};
+
+// rho_i of every active fluid particle (self term, fluid neighbours, solids as
+// virtual particles of the fluid mass when coupling.virtual_particles); 0 for
+// the rest. scale_i = sum of the |terms| (all positive: rho_i itself).
+std::vector<double> density(const State& s);
+// Tait pressure of each density.
+double pressure(const SceneConfig& c, double rho);
+// sum m u(rho_i) over the active fluid, J (the internal energy of sph/tait_eos.hpp).
+double fluid_internal_energy(const State& s, const std::vector<double>& rho);
+
+Term sph_fluid(const State& s, const std::vector<double>& rho);      // kTermSph (no energy, no stiffness)
+Term coupling(const State& s, const std::vector<double>& rho);       // kTermCoupling
+Term bonds(const State& s);                                           // kTermBonds, intact bonds
+Term shell_plate(const State& s);                                     // kTermShellPlate
+Term walls(const State& s);                                           // kTermWalls
+Term gravity(const State& s);                                         // kTermGravity
+// Every term of the scene, as Simulation::compute_forces(kAllTerms) selects them.
+Term all_terms(const State& s, const std::vector<double>& rho);
+
+// Bonds that are intact and longer than break_ratio * r0 at these positions.
+std::vector<std::size_t> bonds_to_break(const State& s);
+
+// integrate/timestep_control.hpp from the oracle's forces, stiffness and
+// densities; `plate_stiffness` is the upper plate's contact stiffness (N/m,
+// force drive only).
+struct Limits {
+  double acoustic = 1e300, viscous = 1e300, stiffness = 1e300, force = 1e300;  // s
+};
+Limits stability_limits(const State& s, const Term& all, const std::vector<double>& rho, double plate_stiffness);
+
+}  // namespace capsim::oracle
