@@ -293,12 +293,26 @@ Run run_stages(const SceneConfig& config, int threads, bool check_oracle) {
   }
   record("bonds broken");
 
-  // Push three fluid and three shell particles beyond the domain's side: deactivated at the next rebuild.
+  // Push three fluid and three shell particles beyond the domain's side, and a shell fragment (a particle
+  // and its bonded neighbours, shifted together so that the bonds between them stay at their length):
+  // deactivated at the next rebuild, and every bond of theirs broken, not only the stretched ones.
   {
     const double w = sim.scene().domain_half_width;
     std::vector<std::uint32_t> out{p.fluid.begin + 3, p.fluid.begin + 40, p.fluid.end - 2,
                                    p.shell.begin + 11, p.shell.begin + 300, p.shell.end - 5};
     for (auto i : out) pm.position[i].x() = w + dl;
+    const std::uint32_t centre = p.shell.begin + 200;
+    std::set<std::uint32_t> fragment{centre};
+    for (auto n = sim.bonds().row_begin(centre); n < sim.bonds().row_end(centre); ++n) {
+      const auto b = sim.bonds().row_bond(n);
+      if (sim.bonds().intact(b)) fragment.insert(sim.bonds().i(b) == centre ? sim.bonds().j(b) : sim.bonds().i(b));
+    }
+    EXPECT_GE(fragment.size(), 5u);
+    const Vec3 shift(w + 3 * dl - p.position[centre].x(), 0, 0);
+    for (auto i : fragment) {
+      pm.position[i] += shift;
+      out.push_back(i);
+    }
     const long before = sim.neighbors().builds();
     sim.step();
     EXPECT_GT(sim.neighbors().builds(), before);
