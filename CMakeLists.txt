@@ -12,12 +12,16 @@ option(CAPSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 option(CAPSIM_NATIVE "Tune for the build machine (-march=native)" OFF)
 option(CAPSIM_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(CAPSIM_WITH_RENDER "Build the OSMesa renderer (render/)" ON)
+option(CAPSIM_WERROR "Treat compiler warnings as errors (scripts/test, i.e. CI, turns it on)" OFF)
 
 if(CMAKE_BUILD_TYPE STREQUAL "Release")
   # -O3 without -ffast-math: results must not depend on re-association.
   set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
+if(CAPSIM_WERROR)
+  add_compile_options(-Werror)
+endif()
 if(CAPSIM_NATIVE)
   add_compile_options(-march=native)
 endif()

@@ -14,7 +14,18 @@ endif()
 target_compile_definitions(capsim_tests PRIVATE CAPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                 CAPSIM_BINARY="$<TARGET_FILE:capsim>")
 include(GoogleTest)
-gtest_discover_tests(capsim_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2")
+# The long physics runs (each over ~8 s in Release, 5-10 x that sanitized) carry the label `slow`, which
+# the sanitizer pass of scripts/test leaves out (paper/DEVIATIONS.md D34); every other case runs in both.
+set(CAPSIM_SLOW_CASES
+    PlateModels.* ForceDrive.* Settling.* DisplacementDrive.PlateMovesAtExactlyTheSetSpeed
+    Dynamics.SameInput* Dynamics.UndampedSpring* Dynamics.FilledCapsule* Dynamics.InternalForces*
+    HardCases.Stiffest* HardCases.FluidJetting* HardCases.SoundSpeed* HardCases.ThreeTimes* HardCases.PlateAtTen*
+    DesignCommand.RecoversTheYoungsModulusOfAForwardRun CouplingEnergy.*)
+list(JOIN CAPSIM_SLOW_CASES ":" CAPSIM_SLOW_FILTER)
+gtest_discover_tests(capsim_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-${CAPSIM_SLOW_FILTER}"
+                     PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2")
+gtest_discover_tests(capsim_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "${CAPSIM_SLOW_FILTER}"
+                     PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2" LABELS "slow")
 
 # capsim against LAMMPS (Debian's lmp) on the empty shell: scripts/lammps_crosscheck.py states the tolerance.
 find_program(LAMMPS_EXECUTABLE lmp)
@@ -22,7 +33,7 @@ if(LAMMPS_EXECUTABLE)
   add_test(NAME lammps_crosscheck
            COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/lammps_crosscheck.py --check
                    --capsim $<TARGET_FILE:capsim> --lmp ${LAMMPS_EXECUTABLE})
-  set_tests_properties(lammps_crosscheck PROPERTIES LABELS "lammps")
+  set_tests_properties(lammps_crosscheck PROPERTIES LABELS "lammps;slow")
 endif()
 
 # capsim against LAMMPS's SPH package on the filled capsule (scripts/lammps_filled_crosscheck.py states the
@@ -57,6 +68,7 @@ set_tests_properties(paraview_xdmf PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 # A real kill -9 in the middle of a run, then capsim run --restart: bit-exact end state.
 add_test(NAME restart_kill COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/restart_kill_test.py
                                    $<TARGET_FILE:capsim>)
+set_tests_properties(restart_kill PROPERTIES LABELS "slow")
 
 # SIGKILL at 48 moments inside and between file writes (strace injects it at the N-th system call): every
 # restart ends bit for bit in the uninterrupted state.
@@ -70,12 +82,12 @@ add_test(NAME output_folder COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}
 
 # The paper stage end to end at the reduced resolution (all figures, tables, report).
 add_test(NAME paper_quick COMMAND make -C ${PROJECT_SOURCE_DIR}/paper QUICK=1 CAPSIM=$<TARGET_FILE:capsim> -j2 all)
-set_tests_properties(paper_quick PROPERTIES TIMEOUT 1500 FIXTURES_SETUP paper_quick_stage)
+set_tests_properties(paper_quick PROPERTIES TIMEOUT 1500 FIXTURES_SETUP paper_quick_stage LABELS "paper;slow")
 
 # Its tables and claims against the committed reference (paper/reference/quick/), value by value within
 # the noise floor of each (DEVIATIONS.md D61); prints what moved.
 add_test(NAME paper_compare_quick COMMAND make -s -C ${PROJECT_SOURCE_DIR}/paper QUICK=1 CAPSIM=$<TARGET_FILE:capsim> compare)
-set_tests_properties(paper_compare_quick PROPERTIES TIMEOUT 300 FIXTURES_REQUIRED paper_quick_stage LABELS paper)
+set_tests_properties(paper_compare_quick PROPERTIES TIMEOUT 300 FIXTURES_REQUIRED paper_quick_stage LABELS "paper;slow")
 
 # The compare script itself on made-up values: it must report a move beyond the floor and a category change.
 add_test(NAME compare_script COMMAND /usr/bin/python3 -B ${CMAKE_CURRENT_SOURCE_DIR}/compare_script_test.py)
