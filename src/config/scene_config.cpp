@@ -267,6 +267,18 @@ SceneConfig load_scene_file(const std::string& path, const std::vector<std::stri
   return load_scene_config(source);
 }
 
+namespace {
+// A Markdown table cell: a literal '|' (the choices "a | b") would end the cell.
+std::string table_cell(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '|') out += '\\';
+    out += c;
+  }
+  return out;
+}
+}  // namespace
+
 std::string config_reference_markdown() {
   ConfigSource empty = ConfigSource::empty();
   KeyReader r(empty);
@@ -297,8 +309,8 @@ std::string config_reference_markdown() {
       << "  particle) and a scene that does not fit in the memory available (MemAvailable) is refused.\n\n"
       << "| key | unit | default | allowed | meaning |\n|---|---|---|---|---|\n";
   for (const auto& s : r.specs())
-    out << "| `" << s.key << "` | " << s.unit << " | " << s.default_text << " | " << s.expected << " | "
-        << s.meaning << " |\n";
+    out << "| `" << s.key << "` | " << table_cell(s.unit) << " | " << table_cell(s.default_text) << " | "
+        << table_cell(s.expected) << " | " << table_cell(s.meaning) << " |\n";
   return out.str();
 }
 

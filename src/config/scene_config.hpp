@@ -79,7 +79,7 @@ struct PlateParams {
   double mass = 1e-12;         // kg, upper plate mass (force drive)
   double force_rate = 10.0;    // N/s, applied force ramp dF/dt (force drive)
   std::optional<double> max_force;  // N, the ramp holds at this force (force drive); unset: no cap
-  double damping_time = 1e-5;  // s, velocity relaxation time of the force-driven plate (0: none)
+  double damping_time = 0.0;  // s, velocity relaxation time of the force-driven plate (0: none)
   double width = 50e-6;        // m, side of the square particle plates
   int layers = 1;              // -, particle layers per plate
   double clearance = 0.0;      // m, initial gap between upper plate and contact distance
