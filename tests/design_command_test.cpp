@@ -184,3 +184,96 @@ TEST(DesignCommand, BadInputStopsBeforeAnyRun) {
   EXPECT_EQ(d.exit_code, 2);
   EXPECT_NE(d.output.find("already holds a design"), std::string::npos) << d.output;
 }
+
+namespace {
+
+// A launcher script for --launcher: `sh SCRIPT` before each child's command.
+fs::path write_launcher(const std::string& name, const std::string& body) {
+  const fs::path p = fs::path(testing::TempDir()) / ("design-launcher-" + name + ".sh");
+  std::ofstream(p) << "#!/bin/sh\n" << body;
+  fs::permissions(p, fs::perms::owner_all);
+  return p;
+}
+
+}  // namespace
+
+// --launcher with a real launcher that loses every child once: the first start of each run is killed
+// (SIGKILL) a moment after capsim wrote its first checkpoint; the design starts it again from the
+// checkpoint, records both attempts, and ends with the same runs, bit for bit, as without a launcher.
+TEST(DesignCommand, ALauncherThatLosesEachRunOnceIsRetriedFromTheCheckpoint) {
+  const fs::path plain = fresh("launcher-plain"), flaky_dir = fresh("launcher-flaky");
+  const std::string design = std::string("design ") + kScene +
+                             " --target-peak-force 1e-3 --free E --bounds E=3e6:1e7 --noise-runs 0 -o ";
+  const Result p = run_capsim(design + plain.string());
+  ASSERT_EQ(p.exit_code, 3) << p.output;
+  // The run folder follows -o or --restart; a marker beside it says the run was already lost once.
+  const fs::path flaky = write_launcher("flaky",
+      "dir=; prev=\n"
+      "for a in \"$@\"; do case \"$prev\" in -o|--restart) dir=$a ;; esac; prev=$a; done\n"
+      "[ -n \"$dir\" ] || { echo 'launcher: no run folder' >&2; exit 99; }\n"
+      "if [ -e \"$dir.lost\" ]; then exec \"$@\"; fi\n"
+      "touch \"$dir.lost\"\n"
+      "\"$@\" & child=$!\n"
+      "while [ ! -e \"$dir/checkpoint.h5\" ]; do sleep 0.05; done\n"
+      "sleep 0.5\n"
+      "kill -KILL $child\n"
+      "kill -KILL $$\n");
+  const Result f = run_capsim(design + flaky_dir.string() + " --launcher '" + flaky.string() + "'");
+  ASSERT_EQ(f.exit_code, 3) << f.output;
+  EXPECT_NE(f.output.find("design: run-1 lost (killed by signal 9); starting it again from its checkpoint"),
+            std::string::npos) << f.output;
+  const nlohmann::json a = read_json(plain / "design.json"), b = read_json(flaky_dir / "design.json");
+  ASSERT_EQ(a["runs"].size(), 2u);
+  ASSERT_EQ(b["runs"].size(), 2u);
+  EXPECT_EQ(b["launcher"][0], flaky.string());
+  EXPECT_TRUE(a["launcher"].empty());
+  for (std::size_t i = 0; i < 2; ++i) {
+    const auto &x = a["runs"][i], &y = b["runs"][i];
+    ASSERT_EQ(x["attempts"].size(), 1u) << x.dump();
+    EXPECT_FALSE(x["attempts"][0]["lost"].get<bool>());
+    ASSERT_EQ(y["attempts"].size(), 2u) << y.dump();
+    EXPECT_TRUE(y["attempts"][0]["lost"].get<bool>());
+    EXPECT_EQ(y["attempts"][0]["signal"], 9);
+    EXPECT_EQ(y["attempts"][1]["how"], "restart");
+    EXPECT_FALSE(y["attempts"][1]["lost"].get<bool>());
+    EXPECT_EQ(y["exit_code"], 0);
+    EXPECT_TRUE(fs::exists(y["attempts"][0]["log"].get<std::string>()));
+    // The restarted run's summary says it restarted; its response is the uninterrupted one, bit for bit.
+    const nlohmann::json s = read_json(fs::path(y["dir"].get<std::string>()) / "summary.json");
+    EXPECT_EQ(s["restarts"], 1) << s.dump();
+    for (const char* k : {"breaking_force_N", "rupture_force_N", "rupture_displacement", "peak_force_N", "state"})
+      EXPECT_EQ(x[k], y[k]) << k;
+  }
+  EXPECT_EQ(a["result"]["message"], b["result"]["message"]);
+}
+
+// A launcher that never starts capsim (exit 1, nothing written): each run is tried twice, then failed.
+TEST(DesignCommand, ARunLostTwiceCountsAsFailed) {
+  const fs::path dir = fresh("launcher-broken");
+  const fs::path broken = write_launcher("broken", "echo 'launcher: no nodes' >&2\nexit 1\n");
+  const Result d = run_capsim(std::string("design ") + kScene +
+                              " --target-peak-force 1e-3 --free E --bounds E=3e6:1e7 --noise-runs 0 --launcher '" +
+                              broken.string() + " --some-flag' -o " + dir.string());
+  EXPECT_EQ(d.exit_code, 3) << d.output;
+  const nlohmann::json j = read_json(dir / "design.json");
+  EXPECT_EQ(j["result"]["status"], "no_data");
+  ASSERT_EQ(j["runs"].size(), 2u);
+  for (const auto& r : j["runs"]) {
+    ASSERT_EQ(r["attempts"].size(), 2u) << r.dump();
+    EXPECT_TRUE(r["attempts"][0]["lost"].get<bool>());
+    EXPECT_TRUE(r["attempts"][1]["lost"].get<bool>());
+    EXPECT_EQ(r["attempts"][1]["how"], "overwrite");
+    EXPECT_NE(r["state"].get<std::string>().find("failed: lost to the launcher in 2 attempts (last: exit status 1)"),
+              std::string::npos) << r.dump();
+    EXPECT_EQ(r["command"][0], broken.string()) << "the launcher's words come first";
+    EXPECT_EQ(r["command"][1], "--some-flag");
+  }
+  // A launcher that is not there is bad input, before any run.
+  const fs::path none = fresh("launcher-missing");
+  const Result m = run_capsim(std::string("design ") + kScene +
+                              " --target-peak-force 1e-3 --launcher 'no-such-launcher-xyz -n1' -o " + none.string());
+  EXPECT_EQ(m.exit_code, 2) << m.output;
+  EXPECT_NE(m.output.find("--launcher 'no-such-launcher-xyz -n1': 'no-such-launcher-xyz' not found on PATH"),
+            std::string::npos) << m.output;
+  EXPECT_FALSE(fs::exists(none));
+}

@@ -6,9 +6,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <cstdlib>
 #include <memory>
 #include <set>
 #include <sstream>
+#include <unistd.h>
 
 #include "app/command_checks.hpp"
 #include "app/stop_signal.hpp"
@@ -37,11 +39,12 @@ const char* kSelf = "/proc/self/exe";
 const char* kDesignUsage =
     "usage: capsim design SCENE|--defaults --target-peak-force F [--target-displacement D] [--target KEY=VALUE]...\n"
     "         [--free E,r_max] [--bounds E=LO:HI,r_max=LO:HI] [--tolerance 0.02] [--jobs 2]\n"
-    "         [--max-runs 16] [--noise-runs 2] [--report KEY,...] [--set section.key=value]... -o DIR\n"
+    "         [--max-runs 16] [--noise-runs 2] [--report KEY,...] [--launcher 'PREFIX'] [--set section.key=value]...\n"
+    "         -o DIR\n"
     "Finds shell parameters whose runs rupture at the target (docs/design.md).\n";
 
 struct DesignOptions {
-  std::string scene, output_dir, free_list, bounds;
+  std::string scene, output_dir, free_list, bounds, launcher;
   bool defaults = false;
   std::vector<std::string> sets, targets, report;
   double target_force = 0, target_displacement = 0, tolerance = 0.02;
@@ -88,6 +91,9 @@ DesignOptions parse_options(int argc, char** argv, bool& help) {
       "noise-runs", po::value(&o.noise_runs)->default_value(2), "runs at the final point perturbed by 1e-6")(
       "report", po::value(&o.report)->composing(), "summary.json keys to list per run (KEY,KEY)")(
       "set", po::value(&o.sets)->composing(), "override a key of every run: section.key=value")(
+      "launcher", po::value(&o.launcher),
+      "words put before each run's command, split at spaces (e.g. 'srun -n1 -c1 --exact' inside a SLURM "
+      "allocation); a run lost to it is started once more")(
       "output,o", po::value(&o.output_dir), "output directory");
   po::positional_options_description pos;
   pos.add("scene", 1);
@@ -131,6 +137,38 @@ std::vector<DesignTarget> targets_of(const DesignOptions& o) {
   if (t.empty()) throw Error("design: give a target (--target-peak-force F, --target-displacement D or --target KEY=V)");
   if (t.size() > 2) throw Error("design: at most two targets (one per free parameter)");
   return t;
+}
+
+// --launcher 'srun -n1 -c1 --exact': the words (split at spaces, no quoting), the first resolved on PATH.
+std::vector<std::string> launcher_words(const std::string& text) {
+  std::vector<std::string> words;
+  std::istringstream in(text);
+  for (std::string w; in >> w;) words.push_back(w);
+  if (words.empty()) throw Error("--launcher '" + text + "': expected a command, e.g. 'srun -n1 -c1 --exact'");
+  if (words[0].find('/') != std::string::npos) {
+    if (access(words[0].c_str(), X_OK) != 0)
+      throw Error("--launcher '" + text + "': " + words[0] + " is not an executable file");
+    return words;
+  }
+  const char* path = std::getenv("PATH");
+  std::istringstream dirs(path ? path : "");
+  for (std::string d; std::getline(dirs, d, ':');) {
+    const fs::path candidate = fs::path(d.empty() ? "." : d) / words[0];
+    if (access(candidate.c_str(), X_OK) == 0 && !fs::is_directory(candidate)) {
+      words[0] = candidate.string();
+      return words;
+    }
+  }
+  throw Error("--launcher '" + text + "': '" + words[0] + "' not found on PATH");
+}
+
+// A child the launcher or the scheduler lost, rather than a verdict of capsim: killed by a signal,
+// exit status 128 + n (a signal as a shell or srun reports it, or capsim's clean stop on a scheduler's
+// SIGTERM), not started, or ended without capsim writing the run's summary.json.
+bool lost_child(const CommandExit& e, const fs::path& dir) {
+  if (e.error == "skipped") return false;
+  if (!e.error.empty() || e.signal != 0 || e.exit_code >= 128 || e.exit_code < 0) return true;
+  return e.exit_code != 0 && !fs::exists(dir / "summary.json");
 }
 
 std::string sci(double v) {
@@ -245,14 +283,63 @@ class DesignSession {
   void evaluate(std::vector<RunRecord>& batch) {
     pending_ = 0;
     std::vector<Command> commands;
-    for (const RunRecord& r : batch) {
+    for (RunRecord& r : batch) {
       fs::create_directories(r.dir);
-      commands.push_back({kSelf, r.argv, fs::path(r.dir) / "capsim.log"});
+      commands.push_back(command_for(r.argv, fs::path(r.dir) / "capsim.log"));
+      Attempt first;
+      first.how = "new";
+      first.log = commands.back().log.string();
+      r.attempts.push_back(first);
     }
-    const auto exits = run_commands(commands, setup_.jobs, [] { return stop_signal_received() != 0; });
+    const auto stop = [] { return stop_signal_received() != 0; };
+    std::vector<CommandExit> exits = run_commands(commands, setup_.jobs, stop);
+    // The children lost to the launcher or scheduler are started once more (from their checkpoint
+    // when they have one), all together; lost again, they count as failed.
+    std::vector<std::size_t> lost;
+    for (std::size_t i = 0; i < batch.size(); ++i) {
+      batch[i].attempts.back().exit = exits[i];
+      batch[i].attempts.back().lost = lost_child(exits[i], batch[i].dir);
+      if (batch[i].attempts.back().lost) lost.push_back(i);
+    }
+    if (!lost.empty() && !stop()) {
+      std::vector<Command> again;
+      for (const std::size_t i : lost) {
+        RunRecord& r = batch[i];
+        const fs::path dir(r.dir), log = dir / "capsim.log";
+        std::error_code ec;
+        const fs::path kept = dir / "capsim.attempt-1.log";
+        fs::rename(log, kept, ec);
+        if (!ec) r.attempts.back().log = kept.string();
+        const bool restart = fs::exists(dir / "checkpoint.h5") && fs::exists(dir / "run.h5") &&
+                             read_run_response(dir).status.rfind("completed", 0) != 0;
+        std::vector<std::string> argv = r.argv;
+        if (restart) {
+          argv = {exe_, "run", "--restart", r.dir, "--threads", "1", "--quiet"};
+        } else {
+          argv.emplace_back("--overwrite");
+        }
+        std::fprintf(stderr, "design: run-%d lost (%s); starting it again%s\n", r.index,
+                     exit_text(exits[i]).c_str(), restart ? " from its checkpoint" : "");
+        again.push_back(command_for(argv, log));
+        Attempt next;
+        next.how = restart ? "restart" : "overwrite";
+        next.log = log.string();
+        r.attempts.push_back(next);
+      }
+      const std::vector<CommandExit> second = run_commands(again, setup_.jobs, stop);
+      for (std::size_t k = 0; k < lost.size(); ++k) {
+        RunRecord& r = batch[lost[k]];
+        exits[lost[k]] = second[k];
+        r.attempts.back().exit = second[k];
+        r.attempts.back().lost = lost_child(second[k], r.dir);
+      }
+    }
     for (std::size_t i = 0; i < batch.size(); ++i) {
       RunRecord& r = batch[i];
       r.exit = exits[i];
+      if (r.attempts.back().lost && r.exit.error != "skipped" && !stop())
+        r.exit.error = "lost to the launcher in " + std::to_string(r.attempts.size()) + " attempts (last: " +
+                       exit_text(r.exit) + "); see " + r.attempts.back().log;
       if (r.exit.error.empty()) r.response = read_run_response(r.dir);
       try {
         for (const DesignTarget& t : setup_.targets) r.outcomes.push_back(outcome_of(r.response, t.key));
@@ -271,6 +358,19 @@ class DesignSession {
     }
   }
 
+  // The child's command: capsim itself (through /proc/self/exe), or the launcher's words before it.
+  Command command_for(std::vector<std::string> argv, const fs::path& log) const {
+    if (setup_.launcher.empty()) return {kSelf, argv, log};
+    argv.insert(argv.begin(), setup_.launcher.begin(), setup_.launcher.end());
+    return {setup_.launcher[0], argv, log};
+  }
+
+  static std::string exit_text(const CommandExit& e) {
+    if (!e.error.empty()) return e.error;
+    if (e.signal) return "killed by signal " + std::to_string(e.signal);
+    return "exit status " + std::to_string(e.exit_code);
+  }
+
   void progress(const RunRecord& r) const {
     std::string line = "design: run-" + std::to_string(r.index) + " (" + r.purpose + ")";
     for (std::size_t k = 0; k < setup_.free.size(); ++k) line += " " + setup_.free[k].name + "=" + sci(r.values[k]);
@@ -280,7 +380,8 @@ class DesignSession {
       line += o.kind == Outcome::Kind::None ? "-" : sci(o.value);
       if (o.is_value()) line += " (" + sci(100 * relative_error(o, setup_.targets[t].value)) + " %)";
     }
-    std::fprintf(stderr, "%s  %s, %.1f s\n", line.c_str(), r.state().c_str(), r.exit.wall_seconds);
+    std::fprintf(stderr, "%s  %s, %.1f s%s\n", line.c_str(), r.state().c_str(), r.wall_seconds(),
+                 r.attempts.size() > 1 ? (", " + std::to_string(r.attempts.size()) + " attempts").c_str() : "");
   }
 
   int interrupted() {
@@ -542,6 +643,7 @@ int design_main(int argc, char** argv) {
   setup.max_runs = o.max_runs;
   setup.noise_runs = o.noise_runs;
   setup.report_keys = split_commas(o.report);
+  if (!o.launcher.empty()) setup.launcher = launcher_words(o.launcher);
   for (int i = 0; i < argc; ++i) setup.command_line.emplace_back(i == 0 ? "capsim design" : argv[i]);
   const fs::path dir = fresh_output_dir(o.output_dir);
   DesignSession session(std::move(setup), base, dir, fs::read_symlink("/proc/self/exe").string());

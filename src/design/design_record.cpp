@@ -74,7 +74,13 @@ json run_json(const DesignSetup& setup, const RunRecord& r) {
   j["status"] = r.response.status;
   j["exit_code"] = r.exit.exit_code;
   j["signal"] = r.exit.signal;
-  j["wall_seconds"] = r.exit.wall_seconds;
+  j["wall_seconds"] = r.wall_seconds();  // all attempts
+  json attempts = json::array();
+  for (const Attempt& a : r.attempts)
+    attempts.push_back({{"how", a.how}, {"exit_code", a.exit.exit_code}, {"signal", a.exit.signal},
+                        {"error", a.exit.error}, {"lost", a.lost}, {"wall_seconds", a.exit.wall_seconds},
+                        {"log", a.log}});
+  j["attempts"] = attempts;
   j["ruptured"] = r.response.ruptured;
   j["breaking_force_N"] = r.response.breaking_force ? json(*r.response.breaking_force) : json(nullptr);
   j["force_row_step_N"] = r.response.ruptured ? json(r.response.force_row_step) : json(nullptr);
@@ -90,7 +96,9 @@ json run_json(const DesignSetup& setup, const RunRecord& r) {
   }
   j["responses"] = responses;
   j["report"] = r.report;
-  j["command"] = r.argv;
+  json command = setup.launcher;  // the launcher's words, then capsim's
+  for (const std::string& w : r.argv) command.push_back(w);
+  j["command"] = command;
   return j;
 }
 
@@ -160,6 +168,13 @@ std::string RunRecord::state() const {
   return response.status;
 }
 
+double RunRecord::wall_seconds() const {
+  if (attempts.empty()) return exit.wall_seconds;
+  double w = 0;
+  for (const Attempt& a : attempts) w += a.exit.wall_seconds;
+  return w;
+}
+
 json design_json(const DesignSetup& setup, const std::vector<RunRecord>& runs, const DesignResult& result) {
   json j;
   j["capsim_version"] = kVersion;
@@ -180,6 +195,7 @@ json design_json(const DesignSetup& setup, const std::vector<RunRecord>& runs, c
   j["noise_runs"] = setup.noise_runs;
   j["noise_step_relative"] = setup.noise_step;
   j["report_keys"] = setup.report_keys;
+  j["launcher"] = setup.launcher;
   json list = json::array();
   for (const RunRecord& r : runs) list.push_back(run_json(setup, r));
   j["runs"] = list;
@@ -203,7 +219,7 @@ std::string design_csv(const DesignSetup& setup, const std::vector<RunRecord>& r
                             "first_break_displacement", "peak_force_N"})
       out << "," << cell(j[key]);
     for (const DesignTarget& t : setup.targets) out << "," << cell(j["responses"][t.key]["relative_error"]);
-    out << "," << fmt("%.2f", r.exit.wall_seconds) << "," << csv_field(r.dir);
+    out << "," << fmt("%.2f", r.wall_seconds()) << "," << csv_field(r.dir);
     for (const std::string& k : setup.report_keys) out << "," << csv_field(cell(r.report.value(k, json(nullptr))));
     out << "\n";
   }
@@ -226,7 +242,7 @@ std::string design_table(const DesignSetup& setup, const std::vector<RunRecord>&
         << fmt("%-12s", r.purpose.substr(0, 12).c_str()) << fmt(" %11.5g", r.youngs_modulus)
         << fmt(" %10.5g", r.spring_constant) << fmt(" %8.5g", r.break_ratio) << num("breaking_force_N", " %12.5g", "            -")
         << num("rupture_force_N", " %12.5g", "            -") << num("rupture_displacement", " %7.4f", "       -")
-        << fmt(" %7.1f", r.exit.wall_seconds);
+        << fmt(" %7.1f", r.wall_seconds());
     for (std::size_t t = 0; t < setup.targets.size(); ++t) {
       const double e = relative_error(r.outcomes[t], setup.targets[t].value);
       out << (std::isfinite(e) ? fmt(" %+8.2f%%", 100 * e) : fmt(" %9s", "-"));

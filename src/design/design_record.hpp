@@ -32,6 +32,18 @@ struct DesignSetup {
   double noise_step = 1e-6;
   std::vector<std::string> report_keys;
   std::vector<std::string> command_line;
+  // --launcher: the words put before each child's command (e.g. srun -n1 -c1 --exact); empty: none.
+  std::vector<std::string> launcher;
+};
+
+// One start of a run's child process. A child lost to the launcher or the scheduler (killed by a
+// signal, exit status 128 + n, could not be started, or ended without capsim writing summary.json)
+// is started once more; each start is one attempt.
+struct Attempt {
+  CommandExit exit;
+  std::string how;  // "new", "overwrite" (a fresh run over a lost one), "restart" (from its checkpoint)
+  std::string log;  // the child's stdout and stderr
+  bool lost = false;
 };
 
 struct RunRecord {
@@ -45,13 +57,16 @@ struct RunRecord {
   double break_ratio = 0;       // 1
   std::string dir;
   std::vector<std::string> argv;
-  CommandExit exit;
+  CommandExit exit;               // the last attempt's
+  std::vector<Attempt> attempts;  // every start, in order (one unless a child was lost)
   RunResponse response;
   std::vector<Outcome> outcomes;  // one per target
   nlohmann::json report = nlohmann::json::object();  // --report keys from summary.json
 
   // "ok", "no rupture", or "failed: why".
   std::string state() const;
+  // Wall time of all attempts.
+  double wall_seconds() const;
 };
 
 struct DesignResult {
