@@ -1,5 +1,6 @@
 #include "lammps/lammps_export.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -144,6 +145,13 @@ void write_input(const SceneConfig& c, const Scene& s, const std::string& path, 
   std::fprintf(f, "special_bonds lj 0 1 1\n");
   std::fprintf(f, "neighbor %.16e bin\nneigh_modify every 1 delay 0 check yes\n",
                c.integrator.skin_ratio * c.lattice.spacing);
+  // Under MPI (mpirun -np N lmp), fix bond/break updates the 1-2 and 1-3 lists across ranks and needs ghost
+  // atoms out to two bonds at their breaking stretch; the default ghost cut-off (pair cut-off + skin) is
+  // shorter ("Fix bond/break needs ghost atoms from further away"). No effect on a serial run.
+  double longest = 0;
+  for (double r0 : r0_of_type) longest = std::max(longest, r0);
+  std::fprintf(f, "comm_modify cutoff %.16e\n",
+               2 * c.shell.break_ratio * longest + c.integrator.skin_ratio * c.lattice.spacing);
   std::fprintf(f, "group shell type 1\ngroup lower type 2\ngroup upper type 3\n");
   if (sph) std::fprintf(f, "group fluid type 4\nfix fluid_sph fluid sph\n");
   std::fprintf(f, "fix shell_nve shell nve\nfix drive upper move linear 0 0 %.16e\n", -c.plates.speed);
