@@ -14,6 +14,9 @@
 #                                          best reading, PRESET (scenes/$(PRESET)/; part of `all`)
 #   make -C paper CAPSIM=/abs/path/capsim  another binary (render needs one
 #                                          with the `render` subcommand)
+#   make -C paper LAUNCH=slurm ...         every run as a SLURM job (sbatch --wait, THREADS cores each;
+#                                          docs/cluster.md); LAUNCH=local (default) runs them here.
+#                                          SBATCH_ARGS='--qos=x', SBATCH_PARTITION, SBATCH_ACCOUNT
 #
 # Runs depend on their scene file and on a stamp holding the run options and
 # `capsim --version`, plus with RERUN_ON_BINARY=1 the binary's sha256: they
@@ -26,8 +29,19 @@ CAPSIM  ?= ../build/capsim
 PYTHON  ?= /usr/bin/python3
 THREADS ?= 1
 QUICK   ?=
+LAUNCH  ?= local
+# Time limit of a SLURM job whose run has no completed earlier run to measure (minutes).
+SLURM_DEFAULT_MINUTES ?= 240
+SBATCH_ARGS ?=
 
 override CAPSIM := $(abspath $(CAPSIM))
+
+ifeq ($(filter $(LAUNCH),local slurm),)
+  $(error LAUNCH=$(LAUNCH): expected one of local, slurm)
+endif
+ifneq ($(words $(LAUNCH)),1)
+  $(error LAUNCH=$(LAUNCH): expected one of local, slurm)
+endif
 
 ifeq ($(QUICK),1)
   RERUN_ON_BINARY ?= 1
@@ -61,6 +75,11 @@ summ  = $(call summ_in,$(RUNDIR),$(1))
 ALLSUMM := $(call summ,$(RUNS))
 
 PY := $(PYTHON) -B
+# Every capsim run goes through this (scripts/launch.py): here or as a SLURM job, and on a rerun it
+# continues an interrupted run from its checkpoint and never repeats a finished one.
+# SLURM_DEFAULT_MINUTES and SBATCH_ARGS reach it through the environment.
+LAUNCHER = $(PY) $(SCRIPTS)/launch.py --launch $(LAUNCH) --capsim $(CAPSIM) --threads $(THREADS)
+export SLURM_DEFAULT_MINUTES SBATCH_ARGS
 args_of = --runs $(1) --mode $(MODE) --ref $(REF)
 ARGS = $(call args_of,$(RUNDIR))
 
@@ -99,11 +118,11 @@ $(RUNDIR)/.run-options: check-capsim FORCE
 
 FORCE:
 
-# One simulation: written to NAME.tmp, moved into place only when complete.
+# One simulation: written to NAME.tmp, moved into place only when complete. An interrupted NAME.tmp
+# (a signal, a cancelled or timed-out job) is kept, and the next make continues it from its checkpoint.
 $(RUNDIR)/%/summary.json: scenes/%.ini $(RUNDIR)/.run-options
-	@rm -rf $(RUNDIR)/$*.tmp
-	@echo "run $* ($(MODE)) ..."
-	$(CAPSIM) run $< -o $(RUNDIR)/$*.tmp --threads $(THREADS) --quiet $(RUN_SETS)
+	@echo "run $* ($(MODE), $(LAUNCH)) ..."
+	@$(LAUNCHER) --out $(RUNDIR)/$*.tmp -- $< $(RUN_SETS) || { rc=$$?; echo "error: run $* ended with exit status $$rc; $(RUNDIR)/$*.tmp is kept (make again continues it from its checkpoint)" >&2; exit 1; }
 	@grep -q '"status": "completed' $(RUNDIR)/$*.tmp/summary.json || { echo "error: run $* did not complete; see $(RUNDIR)/$*.tmp/summary.json" >&2; exit 1; }
 	@rm -rf $(RUNDIR)/$* && mv $(RUNDIR)/$*.tmp $(RUNDIR)/$*
 	@echo "run $* done: $$(grep -o '"wall_seconds": [0-9.]*' $@)"
@@ -232,7 +251,7 @@ reading_of = $(firstword $(subst /, ,$(1)))
 $(RUNDIR)/readings/%/summary.json: $$(wildcard scenes/$$*.ini) scenes/$$(notdir $$*).ini \
     $(RUNDIR)/readings/.sets/$$(call reading_of,$$*) $(SCRIPTS)/reading_run.py $(RUNDIR)/.run-options
 	@echo "reading run $* ($(MODE)) ..."
-	@$(PY) $(SCRIPTS)/reading_run.py $(CAPSIM) $(RUNDIR) $* $(THREADS) $(RUN_SETS)
+	@$(PY) $(SCRIPTS)/reading_run.py --launch $(LAUNCH) $(CAPSIM) $(RUNDIR) $* $(THREADS) $(RUN_SETS)
 
 .PRECIOUS: $(RUNDIR)/readings/.sets/%
 $(RUNDIR)/readings/.sets/%: FORCE
@@ -256,7 +275,8 @@ clean-runs:
 #   make -C paper -j2 convergence-points P="base preset-fast"   some points only
 #   make -C paper convergence-partial          figure and table from the points run so far
 CONV_POINTS := $(SCRIPTS)/convergence_points.py
-CONVDIR     := $(patsubst runs%,runs-convergence%,$(RUNDIR))
+# (a RUNDIR given on the command line, e.g. an absolute one, gets its convergence runs beside it)
+CONVDIR     := $(if $(filter runs%,$(RUNDIR)),$(patsubst runs%,runs-convergence%,$(RUNDIR)),$(RUNDIR)-convergence)
 CONV_NAMES  := $(shell $(PYTHON) -B $(CONV_POINTS) --mode $(MODE) --names)
 CONV_SUMM    = $(foreach p,$(1),$(CONVDIR)/$(p)/summary.json)
 CONV_OUT    := $(FIGDIR)/convergence
@@ -286,7 +306,7 @@ $(CONVDIR)/.sets/%: FORCE
 
 $(CONVDIR)/%/summary.json: $(CONVDIR)/.sets/% $(CONVDIR)/.run-options
 	@echo "convergence point $* ($(MODE)) ..."
-	$(PY) $(SCRIPTS)/convergence_run.py --capsim $(CAPSIM) --threads $(THREADS) \
+	$(PY) $(SCRIPTS)/convergence_run.py --launch $(LAUNCH) --capsim $(CAPSIM) --threads $(THREADS) \
 	  --scene "$$(sed -n 1p $<)" --sets-line "$$(sed -n 2p $<)" --out $(CONVDIR)/$*
 
 $(CONV_OUT).png $(CONV_OUT).pdf $(CONV_OUT).md $(CONV_OUT).tsv &: $(SCRIPTS)/convergence.py $(wildcard ../presets/*.ini) $(CONV_POINTS) $(COMMON) $(call CONV_SUMM,$(CONV_NAMES))
@@ -294,3 +314,4 @@ $(CONV_OUT).png $(CONV_OUT).pdf $(CONV_OUT).md $(CONV_OUT).tsv &: $(SCRIPTS)/con
 
 clean-convergence:
 	rm -rf $(CONVDIR) $(CONV_OUT).*
+

@@ -7,7 +7,11 @@ stability limit is a result of the study, not an error). Any other failure
 
 cost.json beside summary.json holds the wall time and the CPU time of the
 capsim process (user + system, from getrusage): on a machine shared with
-other jobs the CPU time is the better cost measure (D50).
+other jobs the CPU time is the better cost measure (D50). With --launch
+slurm the run is a SLURM job (launch.py); its CPU time is then sacct's
+TotalCPU when the cluster keeps accounting, else wall x threads, and
+cost.json says which (cpu_source). An interrupted run keeps OUT.tmp and
+the next call continues it from its checkpoint.
 """
 import argparse
 import json
@@ -19,6 +23,23 @@ import subprocess
 import sys
 import time
 
+import launch as ln
+
+
+def sacct_cpu_seconds(job):
+    """TotalCPU of a SLURM job from sacct, None without accounting."""
+    if not shutil.which("sacct"):
+        return None
+    p = subprocess.run(["sacct", "-n", "-P", "-X", "-j", str(job), "-o", "TotalCPU"], capture_output=True, text=True)
+    t = p.stdout.strip().splitlines()[0] if p.returncode == 0 and p.stdout.strip() else ""
+    if not t:
+        return None
+    days, _, hms = t.rpartition("-")
+    parts = [float(x) for x in hms.split(":")]
+    while len(parts) < 3:
+        parts.insert(0, 0.0)
+    return (float(days) if days else 0.0) * 86400 + parts[0] * 3600 + parts[1] * 60 + parts[2]
+
 
 def main():
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
@@ -27,19 +48,31 @@ def main():
     p.add_argument("--out", required=True, help="run directory to create")
     p.add_argument("--sets-line", required=True, help="the --set arguments, one shell-quoted line")
     p.add_argument("--threads", type=int, default=1)
+    p.add_argument("--launch", default="local", help="local or slurm (launch.py)")
     a = p.parse_args()
 
     sets = shlex.split(a.sets_line)
     tmp = a.out + ".tmp"
-    shutil.rmtree(tmp, ignore_errors=True)
     cmd = [a.capsim, "run", a.scene, "-o", tmp, "--threads", str(a.threads), "--quiet"] + sets
-    print(" ".join(shlex.quote(c) for c in cmd), flush=True)
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.monotonic()
-    rc = subprocess.call(cmd)
+    try:
+        rc = ln.launch(a.launch, a.capsim, tmp, a.threads, [a.scene] + sets)
+    except ln.LaunchError as e:
+        sys.exit("convergence_run.py: error: %s: %s" % (a.out, e))
     wall = time.monotonic() - t0
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    cpu_source = "getrusage of the capsim process"
+    if a.launch == "slurm":
+        record = ln.read_json(os.path.join(tmp, ln.RECORD)) or {}
+        s = ln.read_json(os.path.join(tmp, "summary.json")) or {}
+        wall = float(s.get("wall_seconds", wall))
+        jobs = record.get("jobs", [])
+        cpu = sacct_cpu_seconds(jobs[-1]["id"]) if jobs else None
+        cpu_source = "sacct TotalCPU"
+        if cpu is None or len(jobs) != 1:
+            cpu, cpu_source = wall * a.threads, "wall x threads (no SLURM accounting, or several jobs)"
 
     summary_path = os.path.join(tmp, "summary.json")
     if not os.path.exists(summary_path):
@@ -50,8 +83,8 @@ def main():
     if not (status.startswith("completed") or blew_up):
         sys.exit("error: run %s ended with status '%s' (exit %d); see %s" % (a.out, status, rc, tmp))
     with open(os.path.join(tmp, "cost.json"), "w") as f:
-        json.dump({"wall_seconds": wall, "cpu_seconds": cpu, "threads": a.threads,
-                   "exit_code": rc, "command": cmd}, f, indent=2)
+        json.dump({"wall_seconds": wall, "cpu_seconds": cpu, "cpu_source": cpu_source, "threads": a.threads,
+                   "launch": a.launch, "exit_code": rc, "command": cmd}, f, indent=2)
     shutil.rmtree(a.out, ignore_errors=True)
     os.rename(tmp, a.out)
     print("point %s: %s, %.0f s CPU, %.0f s wall" % (os.path.basename(a.out), status, cpu, wall), flush=True)

@@ -5,16 +5,18 @@ preset from its own scene file scenes/READING/NAME.ini, which holds them.
 A RUN_SETS key that the reading sets itself (the output intervals of a
 faster plate) is left out. Written to NAME.tmp and moved into place only
 when complete, like the paper stage's runs. The literal reading links to
-the paper stage's own run instead.
+the paper stage's own run instead. The run goes through launch.py (here,
+or with --launch slurm as a SLURM job); an interrupted run (exit status
+other than 0 and 1) keeps NAME.tmp, and the next call continues it from
+its checkpoint.
 
-usage: reading_run.py CAPSIM RUNDIR READING/NAME THREADS [RUN_SETS...]
+usage: reading_run.py [--launch local|slurm] CAPSIM RUNDIR READING/NAME THREADS [RUN_SETS...]
 """
 import os
-import shlex
 import shutil
-import subprocess
 import sys
 
+import launch as ln
 import readings as rd
 
 
@@ -32,8 +34,16 @@ def run_sets_without(run_sets, reading_sets):
 
 
 def main():
-    capsim, rundir, stem, threads = sys.argv[1:5]
-    run_sets = sys.argv[5:]
+    args = sys.argv[1:]
+    mode = "local"
+    if args[:1] == ["--launch"]:
+        mode, args = args[1], args[2:]
+    try:
+        ln.check_mode(mode)
+    except ln.LaunchError as e:
+        sys.exit("reading_run.py: error: %s" % e)
+    capsim, rundir, stem, threads = args[:4]
+    run_sets = args[4:]
     reading, name = stem.split("/")
     r = rd.reading(reading)
     out = os.path.join(rundir, "readings", reading, name)
@@ -44,22 +54,28 @@ def main():
         os.symlink(os.path.join("..", "..", name), out)
         return
     tmp = out + ".tmp"
-    shutil.rmtree(tmp, ignore_errors=True)
-    cmd = [capsim, "run", "-o", tmp, "--threads", threads, "--quiet"] + run_sets_without(run_sets, r["sets"])
+    scene_args = run_sets_without(run_sets, r["sets"])
     if rd.is_preset(reading):
-        cmd.insert(2, os.path.join("scenes", reading, name + ".ini"))
+        scene_args.insert(0, os.path.join("scenes", reading, name + ".ini"))
     else:
-        cmd.insert(2, os.path.join("scenes", name + ".ini"))
+        scene_args.insert(0, os.path.join("scenes", name + ".ini"))
         for s in r["sets"]:
-            cmd += ["--set", s]
-    print(" ".join(shlex.quote(c) for c in cmd), flush=True)
-    rc = subprocess.call(cmd)
+            scene_args += ["--set", s]
+    # launch.py removes a NAME.tmp of another run, continues an interrupted one of this run from its
+    # checkpoint, and does not repeat a finished one.
+    try:
+        rc = ln.launch(mode, capsim, tmp, threads, scene_args, name="%s-%s" % (reading, name))
+    except ln.LaunchError as e:
+        sys.exit("reading_run.py: error: reading %s, run %s: %s" % (reading, name, e))
     summary = os.path.join(tmp, "summary.json")
     # Exit 0 (done) or 1 (numerical failure, a blow-up: a result of its reading, kept with its status)
-    # move into place; bad input, I/O, memory, internal errors and signals (interrupted) do not.
+    # move into place; bad input, I/O, memory, internal errors and signals (interrupted) do not. An
+    # interrupted run keeps NAME.tmp with its checkpoint: the next call continues it.
     if rc not in (0, 1) or not os.path.exists(summary):
-        sys.exit("error: reading %s, run %s: exit %d%s; left in %s" % (
-            reading, name, rc, "" if os.path.exists(summary) else ", no summary", tmp))
+        resumable = os.path.exists(os.path.join(tmp, "checkpoint.h5"))
+        sys.exit("error: reading %s, run %s: exit %d%s; left in %s%s" % (
+            reading, name, rc, "" if os.path.exists(summary) else ", no summary", tmp,
+            " (run again to continue it from its checkpoint)" if resumable else ""))
     shutil.rmtree(out, ignore_errors=True)
     os.rename(tmp, out)
 
