@@ -17,6 +17,7 @@
 #   make -C paper LAUNCH=slurm ...         every run as a SLURM job (sbatch --wait, THREADS cores each;
 #                                          docs/cluster.md); LAUNCH=local (default) runs them here.
 #                                          SBATCH_ARGS='--qos=x', SBATCH_PARTITION, SBATCH_ACCOUNT
+#   make -C paper map [MAP_N=20]           the designer's map over kb x r_max (QUICK: 3 x 3)
 #
 # Runs depend on their scene file and on a stamp holding the run options and
 # `capsim --version`, plus with RERUN_ON_BINARY=1 the binary's sha256: they
@@ -315,3 +316,36 @@ $(CONV_OUT).png $(CONV_OUT).pdf $(CONV_OUT).md $(CONV_OUT).tsv &: $(SCRIPTS)/con
 clean-convergence:
 	rm -rf $(CONVDIR) $(CONV_OUT).*
 
+# ----------------------------------------------------------------- map
+# The designer's map (scripts/map.py, docs/cluster.md): the validation capsule to 70 % of H0 over
+# MAP_N x MAP_N points of kb (log-spaced over MAP_KB, N/m) and r_max (MAP_RMAX), each point one run
+# through the launcher; rupture force, rupture displacement, fracture mode and release uniformity.
+# Not part of `all`.
+#   make -C paper QUICK=1 -j2 map                  3 x 3 at dL = 1.6 um
+#   make -C paper LAUNCH=slurm -j400 map MAP_N=20  400 runs at the paper's resolution, on a cluster
+.PHONY: map clean-map
+MAP_N    ?= $(if $(filter 1,$(QUICK)),3,20)
+MAP_KB   ?= 1:20
+MAP_RMAX ?= 1.03:1.3
+MAPDIR   := $(RUNDIR)/map
+MAP_GRID := --n $(MAP_N) --kb $(MAP_KB) --rmax $(MAP_RMAX)
+ifneq ($(filter map,$(MAKECMDGOALS)),)
+  MAP_POINTS := $(shell $(PYTHON) -B $(SCRIPTS)/map.py --points $(MAP_GRID) || echo MAP-ERROR)
+  ifneq ($(filter MAP-ERROR,$(MAP_POINTS)),)
+    $(error the map's grid: see the map.py error above)
+  endif
+endif
+MAP_OUT  := $(FIGDIR)/map-$(MAP_N)
+
+map: $(MAP_OUT).png
+
+$(MAPDIR)/%/summary.json: scenes/validation.ini $(SCRIPTS)/map.py $(RUNDIR)/.run-options
+	@echo "map point $* ($(MODE), $(LAUNCH)) ..."
+	@$(PY) $(SCRIPTS)/map.py --run $* --rundir $(MAPDIR) --capsim $(CAPSIM) --threads $(THREADS) \
+	  --launch $(LAUNCH) -- $< $(RUN_SETS)
+
+$(MAP_OUT).png $(MAP_OUT).pdf $(MAP_OUT).tsv &: $(foreach p,$(MAP_POINTS),$(MAPDIR)/$(p)/summary.json)
+	$(PY) $(SCRIPTS)/map.py --plot --rundir $(MAPDIR) $(MAP_GRID) --mode $(MODE) --out $(MAP_OUT)
+
+clean-map:
+	rm -rf $(MAPDIR) $(FIGDIR)/map-*
