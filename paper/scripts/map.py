@@ -137,6 +137,9 @@ def plot(a):
         ticks = [float(k) for k in kbs] if len(kbs) <= 6 else [float(kbs[0]), float(kbs[len(kbs) // 2]), float(kbs[-1])]
         ax.set_xticks([math.log10(t) for t in ticks])
         ax.set_xticklabels(["%.3g" % t for t in ticks])
+        yt = [float(r) for r in rms] if len(rms) <= 6 else [float(rms[0]), float(rms[len(rms) // 2]), float(rms[-1])]
+        ax.set_yticks(yt)
+        ax.set_yticklabels(["%.4g" % t for t in yt])
     note = "" if a.mode == "full" else "  [QUICK resolution, dL = 1.6 um]"
     fig.suptitle("Validation capsule to 70 %% of H0 over a %d x %d grid of kb and r_max%s\n"
                  "blank 'none': no rupture (or no release) in the run; hatched: the run blew up"
