@@ -232,14 +232,31 @@ def launch(mode, capsim, out, threads, scene_args, name=None, previous=None, def
     write_record(out, record)
     if mode == "local":
         print(" ".join(shlex.quote(c) for c in cmd), flush=True)
-        return subprocess.call(cmd)
+        rc = subprocess.call(cmd)
+        return 128 - rc if rc < 0 else rc  # killed by signal n: 128 + n, as a shell says
     if shutil.which("sbatch") is None:
         raise LaunchError("LAUNCH=slurm: no sbatch on PATH (install slurm-client, or scripts/slurm-local start)")
     if previous is None:
         previous = [out[:-4]] if out.endswith(".tmp") else []
         previous.append(out)
     req = slurm_request(a, scene_args, previous)
-    return submit(a, cmd, out, req, record)
+    started = time.time()
+    rc = submit(a, cmd, out, req, record)
+    return job_exit(rc, out, started)
+
+
+def job_exit(rc, out, started):
+    """capsim's exit status from a job's. sbatch --wait gives the job's exit code, but 1 also for a job
+    killed by a signal (scancel, time limit, node failure), which is capsim's numerical failure; so 0 and 1
+    count only when the run's summary.json, written during this job, says the run ended so."""
+    summary = os.path.join(out, "summary.json")
+    fresh = os.path.exists(summary) and os.path.getmtime(summary) >= started - 1
+    done = finished_exit(run_status(out)) if fresh else None
+    if rc in FINISHED and done != rc:
+        print("launch: the job ended with exit %d but the run did not end (%s): counted as lost (137)" % (
+            rc, run_status(out) or "no summary"), file=sys.stderr, flush=True)
+        return 137
+    return rc
 
 
 def main():
