@@ -89,3 +89,9 @@ set_tests_properties(bad_input PROPERTIES LABELS bad_input TIMEOUT 900)
 
 # LICENSE, CITATION.cff (CFF 1.2.0 keys and types, parsed with python3-yaml) and the README's How to cite.
 add_test(NAME citation COMMAND /usr/bin/python3 -B ${CMAKE_CURRENT_SOURCE_DIR}/citation_test.py)
+
+# Issue 14: the paper stage's runs, a reading run and `capsim design --launcher srun` on a real one-node SLURM
+# cluster (scripts/slurm-local, Debian's slurmctld/slurmd as root), bit for bit against the same runs made here;
+# scancel after a checkpoint, then the rerun continues it. Skipped (77) only without the SLURM binaries.
+add_test(NAME slurm COMMAND /usr/bin/python3 -B ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.py $<TARGET_FILE:capsim>)
+set_tests_properties(slurm PROPERTIES LABELS "slurm;slow" SKIP_RETURN_CODE 77 TIMEOUT 400 RUN_SERIAL TRUE)
