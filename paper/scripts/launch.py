@@ -155,12 +155,16 @@ def submit(a, cmd, out, req, record):
     write_record(out, record)
     print("launch: job %s, log %s" % (job, os.path.join(out, "slurm-%s.log" % job)), flush=True)
 
-    def cancel(sig, _frame):
+    cancelled = []
+
+    def cancel(sig, _frame):  # runs inside p.wait(): no second wait here (its lock is held)
+        if cancelled:
+            return
+        cancelled.append(sig)
         subprocess.call(["scancel", job])
         print("launch: signal %d: job %s cancelled; rerun to continue from its checkpoint" % (sig, job),
               file=sys.stderr, flush=True)
-        p.wait()
-        sys.exit(128 + sig)
+        os.kill(p.pid, signal.SIGTERM)  # sbatch --wait would notice the end only at its next poll, up to 32 s on
 
     old = {s: signal.signal(s, cancel) for s in (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)}
     try:
@@ -168,6 +172,10 @@ def submit(a, cmd, out, req, record):
     finally:
         for s, h in old.items():
             signal.signal(s, h)
+    if cancelled:
+        record["jobs"][-1]["sbatch_exit"] = "cancelled by signal %d to launch.py" % cancelled[0]
+        write_record(out, record)
+        sys.exit(128 + cancelled[0])
     record["jobs"][-1]["sbatch_exit"] = rc
     write_record(out, record)
     return rc
