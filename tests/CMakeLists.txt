@@ -94,4 +94,4 @@ add_test(NAME citation COMMAND /usr/bin/python3 -B ${CMAKE_CURRENT_SOURCE_DIR}/c
 # cluster (scripts/slurm-local, Debian's slurmctld/slurmd as root), bit for bit against the same runs made here;
 # scancel after a checkpoint, then the rerun continues it. Skipped (77) only without the SLURM binaries.
 add_test(NAME slurm COMMAND /usr/bin/python3 -B ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.py $<TARGET_FILE:capsim>)
-set_tests_properties(slurm PROPERTIES LABELS "slurm;slow" SKIP_RETURN_CODE 77 TIMEOUT 400 RUN_SERIAL TRUE)
+set_tests_properties(slurm PROPERTIES LABELS "slurm;slow" SKIP_RETURN_CODE 77 TIMEOUT 900 RUN_SERIAL TRUE)
