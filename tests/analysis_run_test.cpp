@@ -52,9 +52,15 @@ const fs::path& small_run() {
     const fs::path d = temp("capsim_analysis_run");
     fs::remove_all(d);
     RunOptions o;
-    o.overrides = {"capsule.outer_diameter=16e-6", "capsule.inner_diameter=11e-6", "lattice.spacing=1.6e-6",
-                   "plates.model=wall",            "plates.speed=1",               "shell.break_ratio=1.03",
-                   "run.end_displacement=0.85",    "run.domain_factor=1.3",        "output.frame_interval=2e-6",
+    o.overrides = {"capsule.outer_diameter=16e-6",
+                   "capsule.inner_diameter=11e-6",
+                   "lattice.spacing=1.6e-6",
+                   "plates.model=wall",
+                   "plates.speed=1",
+                   "shell.break_ratio=1.03",
+                   "run.end_displacement=0.85",
+                   "run.domain_factor=1.3",
+                   "output.frame_interval=2e-6",
                    "output.observable_interval=1e-7"};
     o.output_dir = d.string();
     o.threads = 1;

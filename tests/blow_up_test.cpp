@@ -73,8 +73,8 @@ TEST(BlowUpGuard, SpeedAboveTheBoundNamesParticleAndTerm) {
 TEST(BlowUpGuard, AStepThatOutrunsTheLatticeIsABlowUp) {
   // Fixed dt = 3e-8 s, some 20 x the stiffness limit: the shell explodes in a
   // few steps, before any particle reaches max_speed.
-  Simulation sim(test::config_with(
-      test::coarse({"plates.speed=2", "integrator.timestep=fixed", "integrator.dt=3e-8"})));
+  Simulation sim(
+      test::config_with(test::coarse({"plates.speed=2", "integrator.timestep=fixed", "integrator.dt=3e-8"})));
   const BlowUpReport r = step_until_blow_up(sim, 50);
   ASSERT_GE(r.particle, 0);
   EXPECT_NE(r.cause.find("lattice spacings in one step"), std::string::npos) << r.message;
@@ -85,8 +85,8 @@ TEST(BlowUpGuard, AStepThatOutrunsTheLatticeIsABlowUp) {
 TEST(BlowUpGuard, CollapsingAdaptiveStepNamesTheParticleBehindIt) {
   // The central fluid particle at 1 km/s (speed and travel bounds lifted)
   // makes the acoustic limit 0.5 h / (c0 + v) ~ 8.8e-10 s, below dt_min = 1e-9 s.
-  Simulation sim(test::config_with(test::coarse({"integrator.max_speed=1e5", "integrator.max_step_travel=1e3",
-                                                 "integrator.dt_min=1e-9"})));
+  Simulation sim(test::config_with(
+      test::coarse({"integrator.max_speed=1e5", "integrator.max_step_travel=1e3", "integrator.dt_min=1e-9"})));
   const ParticleSystem& p = sim.particles();
   std::uint32_t i = p.fluid.begin;
   for (auto k = p.fluid.begin; k < p.fluid.end; ++k)
@@ -102,11 +102,12 @@ TEST(BlowUpGuard, RunEndsWithTheLastGoodFrameAndTheDiagnostic) {
   const fs::path dir = fs::path(testing::TempDir()) / "capsim_blowup";
   fs::remove_all(dir);
   const fs::path err = dir.string() + ".err";
-  const std::string cmd = std::string(CAPSIM_BINARY) +
-                          " run --defaults --set lattice.spacing=1.6e-6 --set plates.speed=2 --set integrator.timestep=fixed "
-                          "--set integrator.dt=3e-8 --set output.frame_interval=1e-6 "
-                          "--set output.observable_interval=2e-7 --threads 2 --quiet -o " +
-                          dir.string() + " 2>" + err.string();
+  const std::string cmd =
+      std::string(CAPSIM_BINARY) +
+      " run --defaults --set lattice.spacing=1.6e-6 --set plates.speed=2 --set integrator.timestep=fixed "
+      "--set integrator.dt=3e-8 --set output.frame_interval=1e-6 "
+      "--set output.observable_interval=2e-7 --threads 2 --quiet -o " +
+      dir.string() + " 2>" + err.string();
   const int status = std::system(cmd.c_str());
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 1);

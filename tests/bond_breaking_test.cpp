@@ -1,6 +1,5 @@
 // Bond breakage (lsm/bond_network.hpp): exactly past the threshold, for good.
 #include <gtest/gtest.h>
-
 #include <omp.h>
 
 #include "lsm/bond_forces.hpp"
@@ -55,7 +54,7 @@ TEST(BondBreaking, ThresholdIsRelativeToEachBondsRestLength) {
   p.add(Kind::Shell, Vec3(1.25e-6, 1e-6, 0), 1e-15);
   p.finish();
   BondNetwork b;
-  b.add(0, 1, 1e-6);             // stretched 25 %
+  b.add(0, 1, 1e-6);                   // stretched 25 %
   b.add(0, 2, std::sqrt(2.0) * 1e-6);  // length 1.6e-6: stretched 13 %
   b.finalize(p.shell);
   EXPECT_EQ(b.break_overstretched(p.position, 1.2, 1, 0.0), 1u);
@@ -88,7 +87,8 @@ TEST(BondBreaking, FusedPassMatchesBreakThenForces) {
     acc.bind(omp_get_max_threads(), p, stiff);
     const ForceContext ctx{p, v, none, b, 0, 0};
     std::size_t broke = 0;
-    if (fused) broke = break_and_add_bond_forces(ctx, b, rule, bond, acc);
+    if (fused)
+      broke = break_and_add_bond_forces(ctx, b, rule, bond, acc);
     else {
       broke = b.break_overstretched(p.position, rule.ratio, rule.step, rule.time);
       add_bond_forces(ctx, bond, acc);

@@ -39,8 +39,7 @@ TEST(ConfigErrors, UnknownKeyNamesFileLineAndKey) {
 
 TEST(ConfigErrors, WrongTypeNamesValueAndExpectation) {
   const std::string msg = error_of("[fluid]\nsound_speed = fast\n");
-  EXPECT_NE(msg.find("scene.ini:2: fluid.sound_speed = 'fast': expected a number > 0 [m/s]"), std::string::npos)
-      << msg;
+  EXPECT_NE(msg.find("scene.ini:2: fluid.sound_speed = 'fast': expected a number > 0 [m/s]"), std::string::npos) << msg;
 }
 
 TEST(ConfigErrors, OutOfRangeIsRejectedNotClamped) {

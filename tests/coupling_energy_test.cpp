@@ -21,10 +21,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "energy_support.hpp"
 #include "scene/scene.hpp"
 #include "simulation/simulation.hpp"
 #include "sph/tait_eos.hpp"
-#include "energy_support.hpp"
 #include "test_support.hpp"
 
 using namespace capsim;
@@ -41,10 +41,10 @@ struct Drift {
 };
 
 Drift energy_drift(const std::string& dt) {
-  Simulation sim(test::config_with(
-      {"lattice.spacing=2e-6", "output.frame_interval=1e-5", "output.observable_interval=1e-6",
-       "fluid.sound_speed=1100", "fluid.alpha=0", "shell.break_ratio=10", "plates.speed=2",
-       "run.end_displacement=0.1", "integrator.timestep=fixed", "integrator.dt=" + dt}));
+  Simulation sim(
+      test::config_with({"lattice.spacing=2e-6", "output.frame_interval=1e-5", "output.observable_interval=1e-6",
+                         "fluid.sound_speed=1100", "fluid.alpha=0", "shell.break_ratio=10", "plates.speed=2",
+                         "run.end_displacement=0.1", "integrator.timestep=fixed", "integrator.dt=" + dt}));
   Drift d;
   const double e0 = total_energy(sim);
   std::int64_t steps = 0;

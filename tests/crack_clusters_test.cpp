@@ -1,10 +1,11 @@
 // Crack clustering (analysis/crack_clusters, crack_geometry, fracture_analysis)
 // on hand-made broken-bond records whose answer is known by construction.
+#include "analysis/crack_clusters.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "analysis/crack_clusters.hpp"
 #include "analysis/crack_geometry.hpp"
 #include "analysis/fracture_analysis.hpp"
 #include "common/error.hpp"
@@ -66,7 +67,7 @@ TEST(CrackClusters, TwoSeparateChainsAreTwoCracks) {
 TEST(CrackClusters, IsolatedBondsAndClustersBelowTheMinimumAreNoCrack) {
   RecordBuilder b;
   for (std::uint32_t k = 0; k < 40; ++k) b.bond(2 * k, 2 * k + 1, 3);  // 40 bonds, no shared particle
-  b.chain(200, 27, 4);                                                  // one bond short of the minimum
+  b.chain(200, 27, 4);                                                 // one bond short of the minimum
   const CrackSet s = find_cracks(b.r, kParticles, bonds_rule(28));
   EXPECT_EQ(s.cracks.size(), 0u);
   EXPECT_EQ(s.broken, 67u);
@@ -81,11 +82,11 @@ TEST(CrackClusters, IsolatedBondsAndClustersBelowTheMinimumAreNoCrack) {
 
 TEST(CrackClusters, CracksThatMeetLaterStaySeparateOrigins) {
   RecordBuilder b;
-  b.chain(0, 30, 1);    // crack 0: particles 0..30
-  b.chain(40, 30, 2);   // crack 1: particles 40..70
-  b.chain(30, 10, 3);   // 30-31-...-40 joins them
-  b.chain(80, 5, 3);    // a small cluster ...
-  b.bond(70, 80, 4);    // ... that joins crack 1's side
+  b.chain(0, 30, 1);   // crack 0: particles 0..30
+  b.chain(40, 30, 2);  // crack 1: particles 40..70
+  b.chain(30, 10, 3);  // 30-31-...-40 joins them
+  b.chain(80, 5, 3);   // a small cluster ...
+  b.bond(70, 80, 4);   // ... that joins crack 1's side
   const CrackSet s = find_cracks(b.r, kParticles, bonds_rule(28));
   ASSERT_EQ(s.cracks.size(), 2u);
   EXPECT_EQ(s.regions_final, 1u);
@@ -175,7 +176,7 @@ TEST(CrackGeometry, PolarCapCrackAndRingAroundTheAxis) {
 
   RecordBuilder ring;
   std::vector<Vec3> y;
-  arc(ring, y, 150.0, -180.0, 179.0);  // all the way round the lower cap (359 bonds)
+  arc(ring, y, 150.0, -180.0, 179.0);            // all the way round the lower cap (359 bonds)
   ring.bond(std::uint32_t(y.size()) - 1, 0, 1);  // and closed
   const CrackSet r = find_cracks(ring.r, y.size(), bonds_rule(28));
   ASSERT_EQ(r.cracks.size(), 1u);
@@ -189,8 +190,8 @@ TEST(FractureAnalysis, ModeAndSensitivityToTheMinimumArea) {
   // Cracks of 20 and 40 bonds at a minimum of 28: one; at 14: two; at 56: none.
   RunRecord run;
   run.spacing = 1.0;
-  run.next_nearest_bonds = false;          // 1 m^2 per bond
-  run.shell_thickness = std::sqrt(28.0);   // t^2 = 28 bonds
+  run.next_nearest_bonds = false;         // 1 m^2 per bond
+  run.shell_thickness = std::sqrt(28.0);  // t^2 = 28 bonds
   RecordBuilder b;
   b.chain(0, 20, 1);
   b.chain(100, 40, 2);

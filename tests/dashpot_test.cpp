@@ -2,7 +2,6 @@
 // against the formula, its coefficient against the critical damping of one
 // bond, and a damped two-particle bond against the analytical oscillator.
 #include <gtest/gtest.h>
-
 #include <omp.h>
 
 #include <cmath>
@@ -109,7 +108,8 @@ TEST(BondDashpot, DampedDimerFollowsTheAnalyticalOscillator) {
       double exact;
       if (zeta < 1) {
         const double wd = w * std::sqrt(1 - zeta * zeta);
-        exact = u0 * std::exp(-zeta * w * t) * (std::cos(wd * t) + zeta / std::sqrt(1 - zeta * zeta) * std::sin(wd * t));
+        exact =
+            u0 * std::exp(-zeta * w * t) * (std::cos(wd * t) + zeta / std::sqrt(1 - zeta * zeta) * std::sin(wd * t));
       } else {
         exact = u0 * (1 + w * t) * std::exp(-w * t);
       }

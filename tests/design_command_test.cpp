@@ -2,6 +2,7 @@
 // it must recover the Young's modulus of a forward run from that run's
 // breaking force, list every run it made, and reject bad input clearly.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <array>
 #include <cmath>
@@ -9,7 +10,6 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sys/wait.h>
 
 #include "design/response_fit.hpp"
 #include "design/run_response.hpp"
@@ -66,7 +66,8 @@ TEST(DesignCommand, RecoversTheYoungsModulusOfAForwardRun) {
   const fs::path fwd = fresh("forward"), dir = fresh("recover");
   char e0[32];
   std::snprintf(e0, sizeof e0, "%.17g", E0);
-  const Result f = run_capsim(std::string("run ") + kScene + " --set shell.youngs_modulus=" + e0 + " --quiet -o " + fwd.string());
+  const Result f =
+      run_capsim(std::string("run ") + kScene + " --set shell.youngs_modulus=" + e0 + " --quiet -o " + fwd.string());
   ASSERT_EQ(f.exit_code, 0) << f.output;
   const RunResponse forward = read_run_response(fwd);
   ASSERT_TRUE(forward.ruptured) << "the forward run must rupture for its breaking force to be a target";
@@ -74,8 +75,9 @@ TEST(DesignCommand, RecoversTheYoungsModulusOfAForwardRun) {
 
   char target[32];
   std::snprintf(target, sizeof target, "%.17g", F0);
-  const Result d = run_capsim(std::string("design ") + kScene + " --target-peak-force " + target +
-                          " --free E --bounds E=3e6:1e7 --jobs 2 --tolerance 0.02 --noise-runs 2 -o " + dir.string());
+  const Result d =
+      run_capsim(std::string("design ") + kScene + " --target-peak-force " + target +
+                 " --free E --bounds E=3e6:1e7 --jobs 2 --tolerance 0.02 --noise-runs 2 -o " + dir.string());
   ASSERT_EQ(d.exit_code, 0) << d.output;
   EXPECT_NE(d.output.find("design: converged"), std::string::npos) << d.output;
   const nlohmann::json j = read_json(dir / "design.json");
@@ -111,8 +113,8 @@ TEST(DesignCommand, RecoversTheYoungsModulusOfAForwardRun) {
   ASSERT_GT(fit.slope, 0.0) << "breaking force must rise with E";
   const double E = res["parameters"]["E"].get<double>();
   const double bound = (tolerance + 2 * fit.max_residual) / fit.slope;
-  std::printf("E0 = %.6g Pa, recovered %.6g Pa (%+.2f %%); s = %.3f, scatter %.2f %%, allowed |log E/E0| <= %.4f\n",
-              E0, E, 100 * (E / E0 - 1), fit.slope, 100 * fit.max_residual, bound);
+  std::printf("E0 = %.6g Pa, recovered %.6g Pa (%+.2f %%); s = %.3f, scatter %.2f %%, allowed |log E/E0| <= %.4f\n", E0,
+              E, 100 * (E / E0 - 1), fit.slope, 100 * fit.max_residual, bound);
   EXPECT_LE(std::abs(std::log(E / E0)), bound);
   EXPECT_LE(std::abs(res["relative_error"]["breaking_force_N"].get<double>()), tolerance);
   // The breaking force rises with E over these runs (the search's assumption), beyond the noise.
@@ -122,11 +124,13 @@ TEST(DesignCommand, RecoversTheYoungsModulusOfAForwardRun) {
 // A target no E in the bounds reaches: an error after the bound runs, naming the range reached.
 TEST(DesignCommand, UnreachableTargetIsReportedAfterTheBracketSearch) {
   const fs::path dir = fresh("unreachable");
-  const Result d = run_capsim(std::string("design ") + kScene +
-                          " --target-peak-force 1e-3 --free E --bounds E=3e6:1e7 --noise-runs 0 -o " + dir.string());
+  const Result d =
+      run_capsim(std::string("design ") + kScene +
+                 " --target-peak-force 1e-3 --free E --bounds E=3e6:1e7 --noise-runs 0 -o " + dir.string());
   EXPECT_EQ(d.exit_code, 3) << d.output;
-  EXPECT_NE(d.output.find("breaking_force_N = 0.001 N is above every value the runs reached with E in [3e+06, 1e+07] Pa"),
-            std::string::npos)
+  EXPECT_NE(
+      d.output.find("breaking_force_N = 0.001 N is above every value the runs reached with E in [3e+06, 1e+07] Pa"),
+      std::string::npos)
       << d.output;
   EXPECT_NE(d.output.find("Widen --bounds"), std::string::npos) << d.output;
   const nlohmann::json j = read_json(dir / "design.json");
@@ -142,7 +146,8 @@ TEST(DesignCommand, RunsThatNeverRuptureAreNamed) {
   short_scene.replace(short_scene.find("run.end_displacement=0.12"), 25, "run.end_displacement=0.03");
   const Result d = run_capsim("design " + short_scene +
                               " --target-peak-force 1e-4 --free E --bounds E=3e6:1e7 "
-                              "--noise-runs 0 -o " + dir.string());
+                              "--noise-runs 0 -o " +
+                              dir.string());
   EXPECT_EQ(d.exit_code, 3) << d.output;
   EXPECT_NE(d.output.find("the runs that decide the bracket gave no usable result"), std::string::npos) << d.output;
   EXPECT_NE(d.output.find("run-1: no rupture (held "), std::string::npos) << d.output;
@@ -157,7 +162,8 @@ TEST(DesignCommand, BadInputStopsBeforeAnyRun) {
   const struct {
     std::string args, message;
   } cases[] = {
-      {"--target-peak-force 1e-5 --free G", "--free 'G': unknown parameter; expected one of E (Pa), kb (N/m), r_max (1)"},
+      {"--target-peak-force 1e-5 --free G",
+       "--free 'G': unknown parameter; expected one of E (Pa), kb (N/m), r_max (1)"},
       {"--target-peak-force 1e-5 --free E --bounds E=8e6:2e6", "--bounds 'E=8e6:2e6': expected LO < HI"},
       {"--target-peak-force 1e-5 --free E --bounds r_max=1.1:1.2", "'r_max' is not a free parameter"},
       {"--target-peak-force 1e-5 --free r_max --bounds r_max=1:1.2", "r_max must be > 1"},
@@ -202,26 +208,28 @@ fs::path write_launcher(const std::string& name, const std::string& body) {
 // checkpoint, records both attempts, and ends with the same runs, bit for bit, as without a launcher.
 TEST(DesignCommand, ALauncherThatLosesEachRunOnceIsRetriedFromTheCheckpoint) {
   const fs::path plain = fresh("launcher-plain"), flaky_dir = fresh("launcher-flaky");
-  const std::string design = std::string("design ") + kScene +
-                             " --target-peak-force 1e-3 --free E --bounds E=3e6:1e7 --noise-runs 0 -o ";
+  const std::string design =
+      std::string("design ") + kScene + " --target-peak-force 1e-3 --free E --bounds E=3e6:1e7 --noise-runs 0 -o ";
   const Result p = run_capsim(design + plain.string());
   ASSERT_EQ(p.exit_code, 3) << p.output;
   // The run folder follows -o or --restart; a marker beside it says the run was already lost once.
-  const fs::path flaky = write_launcher("flaky",
-      "dir=; prev=\n"
-      "for a in \"$@\"; do case \"$prev\" in -o|--restart) dir=$a ;; esac; prev=$a; done\n"
-      "[ -n \"$dir\" ] || { echo 'launcher: no run folder' >&2; exit 99; }\n"
-      "if [ -e \"$dir.lost\" ]; then exec \"$@\"; fi\n"
-      "touch \"$dir.lost\"\n"
-      "\"$@\" & child=$!\n"
-      "while [ ! -e \"$dir/checkpoint.h5\" ]; do sleep 0.05; done\n"
-      "sleep 0.5\n"
-      "kill -KILL $child\n"
-      "kill -KILL $$\n");
+  const fs::path flaky =
+      write_launcher("flaky",
+                     "dir=; prev=\n"
+                     "for a in \"$@\"; do case \"$prev\" in -o|--restart) dir=$a ;; esac; prev=$a; done\n"
+                     "[ -n \"$dir\" ] || { echo 'launcher: no run folder' >&2; exit 99; }\n"
+                     "if [ -e \"$dir.lost\" ]; then exec \"$@\"; fi\n"
+                     "touch \"$dir.lost\"\n"
+                     "\"$@\" & child=$!\n"
+                     "while [ ! -e \"$dir/checkpoint.h5\" ]; do sleep 0.05; done\n"
+                     "sleep 0.5\n"
+                     "kill -KILL $child\n"
+                     "kill -KILL $$\n");
   const Result f = run_capsim(design + flaky_dir.string() + " --launcher '" + flaky.string() + "'");
   ASSERT_EQ(f.exit_code, 3) << f.output;
   EXPECT_NE(f.output.find("design: run-1 lost (killed by signal 9); starting it again from its checkpoint"),
-            std::string::npos) << f.output;
+            std::string::npos)
+      << f.output;
   const nlohmann::json a = read_json(plain / "design.json"), b = read_json(flaky_dir / "design.json");
   ASSERT_EQ(a["runs"].size(), 2u);
   ASSERT_EQ(b["runs"].size(), 2u);
@@ -264,7 +272,8 @@ TEST(DesignCommand, ARunLostTwiceCountsAsFailed) {
     EXPECT_TRUE(r["attempts"][1]["lost"].get<bool>());
     EXPECT_EQ(r["attempts"][1]["how"], "overwrite");
     EXPECT_NE(r["state"].get<std::string>().find("failed: lost to the launcher in 2 attempts (last: exit status 1)"),
-              std::string::npos) << r.dump();
+              std::string::npos)
+        << r.dump();
     EXPECT_EQ(r["command"][0], broken.string()) << "the launcher's words come first";
     EXPECT_EQ(r["command"][1], "--some-flag");
   }
@@ -274,6 +283,7 @@ TEST(DesignCommand, ARunLostTwiceCountsAsFailed) {
                               " --target-peak-force 1e-3 --launcher 'no-such-launcher-xyz -n1' -o " + none.string());
   EXPECT_EQ(m.exit_code, 2) << m.output;
   EXPECT_NE(m.output.find("--launcher 'no-such-launcher-xyz -n1': 'no-such-launcher-xyz' not found on PATH"),
-            std::string::npos) << m.output;
+            std::string::npos)
+      << m.output;
   EXPECT_FALSE(fs::exists(none));
 }

@@ -127,7 +127,8 @@ TEST(DesignInputs, BreakingForceIsThePeakBeforeRupture) {
                             {"peak_force_N", 5e-6},
                             {"final_displacement", 0.06},
                             {"bonds_broken", 12}};
-  const auto dir = fake_run("ruptured", s, {{0, 0}, {0.01, 1e-6}, {0.02, 3e-6}, {0.03, 2e-6}, {0.04, 0.5e-6}, {0.05, 5e-6}});
+  const auto dir =
+      fake_run("ruptured", s, {{0, 0}, {0.01, 1e-6}, {0.02, 3e-6}, {0.03, 2e-6}, {0.04, 0.5e-6}, {0.05, 5e-6}});
   const RunResponse r = read_run_response(dir);
   ASSERT_TRUE(r.ruptured);
   EXPECT_DOUBLE_EQ(*r.breaking_force, 3e-6);

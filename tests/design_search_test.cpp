@@ -67,8 +67,8 @@ TEST(BracketSearch, PowerLawConvergesInTwoRounds) {
 // many steps: the Illinois scaling and the interior margin must still meet a
 // tight tolerance within a bounded number of evaluations, for any round size.
 TEST(BracketSearch, CurvedResponseMeetsTightTolerance) {
-  const std::vector<std::function<double(double)>> responses{
-      [](double x) { return 1.0 + std::pow(x, 5); }, [](double x) { return std::exp(std::exp(3.0 * x)); }};
+  const std::vector<std::function<double(double)>> responses{[](double x) { return 1.0 + std::pow(x, 5); },
+                                                             [](double x) { return std::exp(std::exp(3.0 * x)); }};
   const std::vector<double> roots{std::pow(49.0, 0.2), 0.3};
   for (std::size_t k = 0; k < responses.size(); ++k) {
     for (int jobs : {1, 2, 3}) {
@@ -169,7 +169,8 @@ TEST(BracketSearch, BudgetIsNeverExceeded) {
   b.tolerance = 1e-12;
   b.max_evaluations = 7;
   BracketSearch s(b);
-  const Trace t = drive(s, [](const Point& x) { return std::vector<Outcome>{Outcome::measured(1.0 + std::pow(x[0], 5))}; });
+  const Trace t =
+      drive(s, [](const Point& x) { return std::vector<Outcome>{Outcome::measured(1.0 + std::pow(x[0], 5))}; });
   EXPECT_EQ(s.report().status, SearchStatus::MaxRuns);
   EXPECT_EQ(t.points.size(), 7u);
 }

@@ -1,11 +1,12 @@
 // Direction statistics of the released fluid (analysis/direction_distribution,
 // spherical_angles) on synthetic direction sets with analytic expectations.
+#include "analysis/direction_distribution.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
-#include "analysis/direction_distribution.hpp"
 #include "analysis/spherical_angles.hpp"
 
 using namespace capsim;

@@ -23,7 +23,7 @@ TEST(Dynamics, FilledCapsuleAtRestStaysAtRest) {
       dev_max = std::max(dev_max, o.max_density_deviation);
     }
   }
-  EXPECT_LT(v_max, 0.01);   // m/s
+  EXPECT_LT(v_max, 0.01);  // m/s
   EXPECT_LT(dev_max, 0.03);
   EXPECT_EQ(sim.bonds().broken_count(), 0u);
   EXPECT_EQ(sim.loads().upper, 0.0);
@@ -34,9 +34,9 @@ namespace {
 // An empty coarse shell with no contact, fixed dt = 5e-11 s (omega dt ~ 0.02),
 // and random shell velocities (0.02 m/s rms per component).
 SceneConfig free_shell(const std::string& extra) {
-  return test::config_with(test::coarse({"fluid.enabled=false", "plates.model=wall", "plates.clearance=1e-5",
-                                         "plates.speed=1e-6", "run.max_time=20", "integrator.timestep=fixed", "integrator.dt=5e-11",
-                                         extra}));
+  return test::config_with(
+      test::coarse({"fluid.enabled=false", "plates.model=wall", "plates.clearance=1e-5", "plates.speed=1e-6",
+                    "run.max_time=20", "integrator.timestep=fixed", "integrator.dt=5e-11", extra}));
 }
 
 void shake_shell(Simulation& sim, unsigned seed) {

@@ -7,11 +7,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "kernel_support.hpp"
 #include "scene/scene.hpp"
 #include "simulation/simulation.hpp"
 #include "sph/lucy_kernel.hpp"
 #include "sph/quadric_kernel.hpp"
-#include "kernel_support.hpp"
 #include "test_support.hpp"
 
 using namespace capsim;
@@ -81,7 +81,8 @@ TEST(FluidReadings, WithoutVirtualParticlesSolidsLeaveTheDensityAlone) {
   int checked = 0;
   for (auto i = p.fluid.begin; i < p.fluid.end && checked < 50; ++i) {
     double solid_part = 0;
-    for (auto j = p.shell.begin; j < p.shell.end; ++j) solid_part += m * w.value((p.position[i] - p.position[j]).norm());
+    for (auto j = p.shell.begin; j < p.shell.end; ++j)
+      solid_part += m * w.value((p.position[i] - p.position[j]).norm());
     if (solid_part == 0) continue;
     EXPECT_NEAR(with.particles().density[i] - without.particles().density[i], solid_part, 1e-9 * solid_part);
     ++checked;

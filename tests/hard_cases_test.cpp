@@ -18,10 +18,10 @@
 
 #include "analysis/run_summary.hpp"
 #include "common/error.hpp"
+#include "energy_support.hpp"
 #include "scene/scene.hpp"
 #include "simulation/simulation.hpp"
 #include "sph/tait_eos.hpp"
-#include "energy_support.hpp"
 #include "test_support.hpp"
 
 using namespace capsim;
@@ -37,10 +37,10 @@ struct Outcome {
   bool completed = false;
   std::optional<BlowUpReport> blow_up;
   bool finite = true;
-  double max_kinetic = 0;  // J
-  double work = 0;         // J, plate work at the end
+  double max_kinetic = 0;        // J
+  double work = 0;               // J, plate work at the end
   double worst_excess = -1e300;  // J, max over t of KE(t) - W(t) - PE(0)
-  double pe0 = 0;          // J
+  double pe0 = 0;                // J
 };
 
 Outcome run_case(Simulation& sim, std::int64_t max_steps) {
@@ -108,8 +108,7 @@ TEST(HardCases, ThreeTimesThePaperParticleCountStartsStably) {
   const SceneConfig c = load_scene_file(scene_path("fine-3x"), {"plates.speed=2", "run.max_steps=150"});
   Simulation sim(c);
   const auto& p = sim.particles();
-  EXPECT_NEAR(double(p.fluid.size() + p.shell.size()) / double(kPaperFluidParticles + kPaperShellParticles), 3.0,
-              0.3);
+  EXPECT_NEAR(double(p.fluid.size() + p.shell.size()) / double(kPaperFluidParticles + kPaperShellParticles), 3.0, 0.3);
   const Outcome o = run_case(sim, 150);
   ASSERT_FALSE(o.blow_up) << o.blow_up->message;
   EXPECT_TRUE(o.finite);

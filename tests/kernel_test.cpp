@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "scene/scene.hpp"
 #include "kernel_support.hpp"
+#include "scene/scene.hpp"
 #include "sph/lucy_kernel.hpp"
 
 using capsim::LucyKernel;

@@ -1,5 +1,7 @@
 // export-lammps states what of capsim's physics a scene uses that LAMMPS will
 // not run (src/lammps/lammps_export.hpp), in in.capsule's header and as warnings.
+#include "lammps/lammps_export.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,7 +10,6 @@
 #include <map>
 #include <sstream>
 
-#include "lammps/lammps_export.hpp"
 #include "scene/scene.hpp"
 #include "test_support.hpp"
 
@@ -38,10 +39,10 @@ TEST(LammpsExport, FilledSceneNamesTheCouplingAndDensityKernelItDrops) {
 
 TEST(LammpsExport, SceneWithLammpsPhysicsDropsNothing) {
   const auto dir = std::filesystem::temp_directory_path() / "capsim-export-same";
-  const LammpsExport e = export_lammps(
-      test::config_with(test::coarse({"coupling.virtual_particles=false", "fluid.density_kernel=quadric",
-                                      "integrator.timestep=fixed"})),
-      dir.string());
+  const LammpsExport e =
+      export_lammps(test::config_with(test::coarse({"coupling.virtual_particles=false", "fluid.density_kernel=quadric",
+                                                    "integrator.timestep=fixed"})),
+                    dir.string());
   EXPECT_TRUE(e.warnings.empty());
   EXPECT_NE(header_of(e).find("Dropped: nothing this scene uses."), std::string::npos);
   std::filesystem::remove_all(dir);
@@ -98,8 +99,15 @@ TEST(LammpsExport, WritesTheRestLengthsPositionsAndMassesCapsimHolds) {
   bool in_atoms = false, in_masses = false;
   double fluid_mass = 0;
   while (std::getline(data, line)) {
-    if (line.rfind("Masses", 0) == 0) { in_masses = true; continue; }
-    if (line.rfind("Atoms", 0) == 0) { in_atoms = true; in_masses = false; continue; }
+    if (line.rfind("Masses", 0) == 0) {
+      in_masses = true;
+      continue;
+    }
+    if (line.rfind("Atoms", 0) == 0) {
+      in_atoms = true;
+      in_masses = false;
+      continue;
+    }
     if (line.rfind("Bonds", 0) == 0) break;
     if (line.empty()) continue;
     std::istringstream l(line);

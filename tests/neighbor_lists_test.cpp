@@ -5,15 +5,15 @@
 // every pair within the cutoff is still listed; inactive particles are in no
 // list; the shell-plate z-band skip loses no pair; the rebuild trigger is half
 // the skin; the lists do not depend on the thread count.
-#include <gtest/gtest.h>
+#include "neighbor/neighbor_lists.hpp"
 
+#include <gtest/gtest.h>
 #include <omp.h>
 
 #include <random>
 #include <set>
 #include <utility>
 
-#include "neighbor/neighbor_lists.hpp"
 #include "simulation/simulation.hpp"
 #include "test_support.hpp"
 
@@ -38,8 +38,8 @@ bool solid(Kind k) { return k != Kind::Fluid; }
 bool plate(Kind k) { return k == Kind::LowerPlate || k == Kind::UpperPlate; }
 
 // Brute force: pairs (i, j) with owner kind, neighbour kind, both active, |x_i - x_j| < c.
-PairSet brute(const ParticleSystem& p, const std::vector<Vec3>& x, double c, bool (*owner)(Kind),
-              bool (*other)(Kind), bool half) {
+PairSet brute(const ParticleSystem& p, const std::vector<Vec3>& x, double c, bool (*owner)(Kind), bool (*other)(Kind),
+              bool half) {
   PairSet s;
   for (std::uint32_t i = 0; i < p.size(); ++i) {
     if (!owner(p.kind[i]) || !p.active[i]) continue;
@@ -85,10 +85,13 @@ void expect_lists_exact(const NeighborLists& nl, const ParticleSystem& p, const 
     const PairSet at_build = brute(p, x0, k.cutoff + c.skin, k.owner, k.other, k.half);
     EXPECT_EQ(got.size(), at_build.size()) << stage << " " << k.name;
     std::string missing;
-    EXPECT_TRUE(includes(got, at_build, missing)) << stage << " " << k.name << ": pair within cutoff + skin missing: " << missing;
-    EXPECT_TRUE(includes(at_build, got, missing)) << stage << " " << k.name << ": pair beyond cutoff + skin listed: " << missing;
+    EXPECT_TRUE(includes(got, at_build, missing))
+        << stage << " " << k.name << ": pair within cutoff + skin missing: " << missing;
+    EXPECT_TRUE(includes(at_build, got, missing))
+        << stage << " " << k.name << ": pair beyond cutoff + skin listed: " << missing;
     const PairSet now = brute(p, p.position, k.cutoff, k.owner, k.other, k.half);
-    EXPECT_TRUE(includes(got, now, missing)) << stage << " " << k.name << ": pair within the cutoff now missing: " << missing;
+    EXPECT_TRUE(includes(got, now, missing))
+        << stage << " " << k.name << ": pair within the cutoff now missing: " << missing;
     EXPECT_FALSE(k.half && at_build.empty()) << stage << " " << k.name << ": nothing to compare";
   }
 }
@@ -100,7 +103,7 @@ Cutoffs cutoffs_of(const SceneConfig& c) {
 
 std::vector<std::string> small_capsule(std::vector<std::string> extra = {}) {
   std::vector<std::string> o{"lattice.spacing=1e-6", "capsule.outer_diameter=12e-6", "capsule.inner_diameter=8e-6",
-                             "plates.width=16e-6", "output.frame_interval=1e-5", "output.observable_interval=1e-6"};
+                             "plates.width=16e-6",   "output.frame_interval=1e-5",   "output.observable_interval=1e-6"};
   o.insert(o.end(), extra.begin(), extra.end());
   return o;
 }
@@ -136,7 +139,8 @@ TEST(NeighborLists, CapsuleListsAreTheBruteForcePairsThroughRebuilds) {
   ASSERT_EQ(p.active[gone_fluid], 0);
   ASSERT_EQ(p.active[gone_shell], 0);
   expect_lists_exact(sim.neighbors(), p, c, "after deactivation");
-  for (const PairList* l : {&sim.neighbors().fluid_fluid(), &sim.neighbors().fluid_solid(), &sim.neighbors().shell_plate()})
+  for (const PairList* l :
+       {&sim.neighbors().fluid_fluid(), &sim.neighbors().fluid_solid(), &sim.neighbors().shell_plate()})
     for (std::uint32_t n : l->neighbor) EXPECT_TRUE(p.active[n]) << "inactive particle " << n << " listed";
 }
 
@@ -160,7 +164,8 @@ TEST(NeighborLists, ZBandSkipKeepsUpWithTheMovingPlate) {
     sim.step();
     std::string missing;
     const PairSet got = listed(sim.neighbors().shell_plate());
-    const PairSet now = brute(p, p.position, c.sp, [](Kind q) { return q == Kind::Shell; }, plate, false);
+    const PairSet now = brute(
+        p, p.position, c.sp, [](Kind q) { return q == Kind::Shell; }, plate, false);
     ASSERT_TRUE(includes(got, now, missing)) << "step " << k << ": shell-plate pair within sigma missing: " << missing;
     in_contact += !now.empty();
   }
@@ -210,7 +215,8 @@ TEST(NeighborLists, RandomCloudPerKindCutoffsAndInactiveParticles) {
   expect_lists_exact(s.lists, s.p, s.c, "random cloud");
   std::mt19937 rng(4);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  for (auto i = s.p.fluid.begin; i < s.p.shell.end; ++i) s.p.position[i] += 0.49 * s.c.skin / std::sqrt(3.0) * Vec3(u(rng), u(rng), u(rng));
+  for (auto i = s.p.fluid.begin; i < s.p.shell.end; ++i)
+    s.p.position[i] += 0.49 * s.c.skin / std::sqrt(3.0) * Vec3(u(rng), u(rng), u(rng));
   EXPECT_FALSE(s.lists.needs_rebuild(s.p));
   expect_lists_exact(s.lists, s.p, s.c, "moved below half the skin");
   for (std::uint32_t i = 0; i < s.p.size(); i += 7) s.p.active[i] = 0;
@@ -221,8 +227,10 @@ TEST(NeighborLists, RandomCloudPerKindCutoffsAndInactiveParticles) {
 TEST(NeighborLists, RebuildTriggerIsHalfTheSkinForEveryKind) {
   for (Kind k : {Kind::Fluid, Kind::Shell, Kind::LowerPlate, Kind::UpperPlate}) {
     Cloud s(5);
-    std::uint32_t i = k == Kind::Fluid ? s.p.fluid.begin + 9 : k == Kind::Shell ? s.p.shell.begin + 9
-                    : k == Kind::LowerPlate ? s.p.lower_plate.begin + 9 : s.p.upper_plate.begin + 9;
+    std::uint32_t i = k == Kind::Fluid        ? s.p.fluid.begin + 9
+                      : k == Kind::Shell      ? s.p.shell.begin + 9
+                      : k == Kind::LowerPlate ? s.p.lower_plate.begin + 9
+                                              : s.p.upper_plate.begin + 9;
     const Vec3 x0 = s.p.position[i];
     const Vec3 dir = Vec3(1, 2, -2) / 3.0;
     s.p.position[i] = x0 + 0.499 * s.c.skin * dir;

@@ -4,7 +4,6 @@
 // for separating or co-moving pairs and with coupling.no_slip = false; the only difference
 // between no-slip and free slip; and the plates' particles carrying the plate velocity.
 #include <gtest/gtest.h>
-
 #include <omp.h>
 
 #include <cmath>
@@ -94,7 +93,8 @@ TEST(NoSlip, IsTheOnlyDifferenceFromFreeSlip) {
   const Vec3 no_slip = x.force(true, rho, pressure), free_slip = x.force(false, rho, pressure);
   // The pressure part is -m_f^2 P / rho^2 grad W, common to both.
   const double r = d.norm(), q = r / kH;
-  const Vec3 press = -kMf * kMf * pressure / (rho * rho) * (-315.0 / (4 * M_PI * std::pow(kH, 4)) * q * (1 - q) * (1 - q)) / r * d;
+  const Vec3 press =
+      -kMf * kMf * pressure / (rho * rho) * (-315.0 / (4 * M_PI * std::pow(kH, 4)) * q * (1 - q) * (1 - q)) / r * d;
   EXPECT_LT((free_slip - press).norm(), 1e-12 * press.norm());
   EXPECT_LT((no_slip - free_slip - viscous).norm(), 1e-12 * (press.norm() + viscous.norm()));
 }

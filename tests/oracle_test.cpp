@@ -19,7 +19,6 @@
 // orders of magnitude below the smallest physical error (a missing or extra
 // pair, a wrong factor, a stale position).
 #include <gtest/gtest.h>
-
 #include <omp.h>
 
 #include <cmath>
@@ -42,7 +41,7 @@ constexpr double kTol = 1e-12;
 // (about 640 shell, 120 fluid and 580 plate particles).
 std::vector<std::string> small_capsule(std::vector<std::string> extra = {}) {
   std::vector<std::string> o{"lattice.spacing=1e-6", "capsule.outer_diameter=12e-6", "capsule.inner_diameter=8e-6",
-                             "plates.width=16e-6", "output.frame_interval=1e-5", "output.observable_interval=1e-6"};
+                             "plates.width=16e-6",   "output.frame_interval=1e-5",   "output.observable_interval=1e-6"};
   o.insert(o.end(), extra.begin(), extra.end());
   return o;
 }
@@ -51,7 +50,7 @@ const std::vector<ForceTerm> kTerms{kTermSph, kTermCoupling, kTermBonds, kTermSh
 
 // What the fast path gives at the current state.
 struct Fast {
-  std::vector<std::vector<Vec3>> force;      // per term
+  std::vector<std::vector<Vec3>> force;  // per term
   std::vector<std::vector<double>> stiffness;
   std::vector<double> energy;
   std::vector<double> density;  // after the density pass
@@ -99,20 +98,27 @@ Fast evaluate(Simulation& sim) {
 }
 
 oracle::State state_of(const Simulation& sim) {
-  return {sim.config(), sim.particles(), sim.velocity_estimate(), sim.bonds(), sim.scene().plates.lower_z,
+  return {sim.config(),         sim.particles(), sim.velocity_estimate(), sim.bonds(), sim.scene().plates.lower_z,
           sim.upper_plate().z()};
 }
 
 oracle::Term oracle_term(ForceTerm t, const oracle::State& s, const std::vector<double>& rho) {
   const bool fluid = s.particles.fluid.size() > 0;
   switch (t) {
-    case kTermSph: return fluid ? oracle::sph_fluid(s, rho) : oracle::Term(s.particles.size());
-    case kTermCoupling: return fluid ? oracle::coupling(s, rho) : oracle::Term(s.particles.size());
-    case kTermBonds: return oracle::bonds(s);
-    case kTermShellPlate: return oracle::shell_plate(s);
-    case kTermWalls: return oracle::walls(s);
-    case kTermGravity: return oracle::gravity(s);
-    default: return oracle::all_terms(s, rho);
+    case kTermSph:
+      return fluid ? oracle::sph_fluid(s, rho) : oracle::Term(s.particles.size());
+    case kTermCoupling:
+      return fluid ? oracle::coupling(s, rho) : oracle::Term(s.particles.size());
+    case kTermBonds:
+      return oracle::bonds(s);
+    case kTermShellPlate:
+      return oracle::shell_plate(s);
+    case kTermWalls:
+      return oracle::walls(s);
+    case kTermGravity:
+      return oracle::gravity(s);
+    default:
+      return oracle::all_terms(s, rho);
   }
 }
 
@@ -298,7 +304,7 @@ Run run_stages(const SceneConfig& config, int threads, bool check_oracle) {
   // deactivated at the next rebuild, and every bond of theirs broken, not only the stretched ones.
   {
     const double w = sim.scene().domain_half_width;
-    std::vector<std::uint32_t> out{p.fluid.begin + 3, p.fluid.begin + 40, p.fluid.end - 2,
+    std::vector<std::uint32_t> out{p.fluid.begin + 3,  p.fluid.begin + 40,  p.fluid.end - 2,
                                    p.shell.begin + 11, p.shell.begin + 300, p.shell.end - 5};
     for (auto i : out) pm.position[i].x() = w + dl;
     const std::uint32_t centre = p.shell.begin + 200;
@@ -338,12 +344,14 @@ void check_scene(const SceneConfig& config) {
       const ForceTerm t = kTerms[k];
       const bool fluid = config.fluid.enabled;
       const bool present = (t == kTermSph || t == kTermCoupling) ? fluid
-                         : t == kTermShellPlate ? config.plates.model == PlateModel::Particles
-                         : t == kTermWalls      ? config.plates.model == PlateModel::Wall
-                         : t == kTermGravity    ? config.settle.gravity > 0
-                                                : true;
-      if (present) EXPECT_GT(first.acted[k], 0) << term_name(t) << " acts on no particle in any stage";
-      else EXPECT_EQ(first.acted[k], 0) << term_name(t);
+                           : t == kTermShellPlate                ? config.plates.model == PlateModel::Particles
+                           : t == kTermWalls                     ? config.plates.model == PlateModel::Wall
+                           : t == kTermGravity                   ? config.settle.gravity > 0
+                                                                 : true;
+      if (present)
+        EXPECT_GT(first.acted[k], 0) << term_name(t) << " acts on no particle in any stage";
+      else
+        EXPECT_EQ(first.acted[k], 0) << term_name(t);
     }
     ASSERT_EQ(first.results.size(), second.results.size());
     for (std::size_t k = 0; k < first.results.size(); ++k)
@@ -363,14 +371,14 @@ TEST(Oracle, ParticlePlatesNoSlipDashpot) {
 // The other branches: analytic walls with two layers, gravity, shifted-force Eq. 12, quadric
 // density, free slip.
 TEST(Oracle, WallsGravityShiftedQuadricFreeSlip) {
-  check_scene(test::config_with(small_capsule({"plates.model=wall", "plates.layers=2", "settle.gravity=9.81",
-                                               "repulsion.shift_force=true", "fluid.density_kernel=quadric",
-                                               "coupling.no_slip=false"})));
+  check_scene(test::config_with(
+      small_capsule({"plates.model=wall", "plates.layers=2", "settle.gravity=9.81", "repulsion.shift_force=true",
+                     "fluid.density_kernel=quadric", "coupling.no_slip=false"})));
 }
 
 // Without virtual particles (Eq. 12 alone at the interface, as LAMMPS runs an exported scene), and the
 // force-driven plate (its contact stiffness enters the stiffness limit).
 TEST(Oracle, NoVirtualParticlesForceDrive) {
-  check_scene(test::config_with(small_capsule({"coupling.virtual_particles=false", "plates.drive=force",
-                                               "plates.layers=2"})));
+  check_scene(
+      test::config_with(small_capsule({"coupling.virtual_particles=false", "plates.drive=force", "plates.layers=2"})));
 }

@@ -34,8 +34,8 @@ fs::path fresh_dir(const std::string& name) {
 TEST(RunOutput, WritesAllFilesWithUnitsAndResolvedConfig) {
   const fs::path dir = fresh_dir("capsim_out");
   RunOptions o;
-  o.overrides = {"lattice.spacing=1.6e-6", "plates.speed=1", "run.end_displacement=0.05",
-                 "output.frame_interval=2e-7", "output.observable_interval=1e-7"};
+  o.overrides = {"lattice.spacing=1.6e-6", "plates.speed=1", "run.end_displacement=0.05", "output.frame_interval=2e-7",
+                 "output.observable_interval=1e-7"};
   o.output_dir = dir.string();
   o.threads = 2;
   o.quiet = true;
@@ -50,8 +50,8 @@ TEST(RunOutput, WritesAllFilesWithUnitsAndResolvedConfig) {
   EXPECT_GE(shape[0], 3u);
   EXPECT_EQ(shape[2], 3u);
   EXPECT_EQ(h5::read_string_attribute(pos.id(), "unit"), "m");
-  for (const char* el : {layout::kVelocity, layout::kSpecies, layout::kDensity, layout::kPressure,
-                         layout::kIntactBonds, layout::kActive}) {
+  for (const char* el : {layout::kVelocity, layout::kSpecies, layout::kDensity, layout::kPressure, layout::kIntactBonds,
+                         layout::kActive}) {
     h5::Handle d = h5::open_dataset(f.id(), std::string(el) + "/value");
     EXPECT_EQ(h5::shape(d.id())[0], shape[0]) << el;
     EXPECT_EQ(h5::shape(d.id())[1], shape[1]) << el;
@@ -113,9 +113,9 @@ TEST(RunOutput, WritesAllFilesWithUnitsAndResolvedConfig) {
   EXPECT_EQ(csv.rfind("step,time_s,dt_s,plate_gap_m,displacement_percent,plate_force_N", 0), 0u);
 
   const auto j = nlohmann::json::parse(slurp(dir / "summary.json"));
-  for (const char* key : {"peak_force_N", "displacement_at_peak", "first_break_displacement", "bonds_broken",
-                          "fluid_released_fraction", "particles", "steps", "dt_min_s", "dt_max_s", "wall_seconds",
-                          "threads", "capsim_version"})
+  for (const char* key :
+       {"peak_force_N", "displacement_at_peak", "first_break_displacement", "bonds_broken", "fluid_released_fraction",
+        "particles", "steps", "dt_min_s", "dt_max_s", "wall_seconds", "threads", "capsim_version"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_GT(j["peak_force_N"].get<double>(), 0.0);
   EXPECT_GE(j["final_displacement"].get<double>(), 0.05);
@@ -124,8 +124,8 @@ TEST(RunOutput, WritesAllFilesWithUnitsAndResolvedConfig) {
 
 TEST(RunOutput, InterruptedRunLeavesAReadableFileAndSaysWhy) {
   const fs::path dir = fresh_dir("capsim_sigint");
-  const std::string cmd = std::string("timeout --preserve-status -s INT 3 ") + CAPSIM_BINARY + " run " + CAPSIM_SOURCE_DIR +
-                          "/paper/scenes/validation.ini -o " + dir.string() +
+  const std::string cmd = std::string("timeout --preserve-status -s INT 3 ") + CAPSIM_BINARY + " run " +
+                          CAPSIM_SOURCE_DIR + "/paper/scenes/validation.ini -o " + dir.string() +
                           " --set output.frame_interval=1e-7 --set output.observable_interval=1e-7 --quiet 2>/dev/null";
   const int status = std::system(cmd.c_str());
   ASSERT_TRUE(WIFEXITED(status));
@@ -143,8 +143,8 @@ TEST(RunOutput, BadSceneFileExitsWithAMessageAndNoRun) {
   const fs::path dir = fresh_dir("capsim_bad");
   const fs::path scene = fs::path(testing::TempDir()) / "bad.ini";
   std::ofstream(scene) << "[shell]\nbreak_ratio = 0.5\n";
-  const std::string cmd = std::string(CAPSIM_BINARY) + " run " + scene.string() + " -o " + dir.string() + " 2>" +
-                          (dir.string() + ".err");
+  const std::string cmd =
+      std::string(CAPSIM_BINARY) + " run " + scene.string() + " -o " + dir.string() + " 2>" + (dir.string() + ".err");
   const int status = std::system(cmd.c_str());
   EXPECT_EQ(WEXITSTATUS(status), 2);
   EXPECT_NE(slurp(dir.string() + ".err").find("bad.ini:2: shell.break_ratio = '0.5': expected a number > 1"),
@@ -156,7 +156,8 @@ TEST(BenchCommand, PrintsOneJsonObjectWithTheAgreedKeys) {
   const fs::path out = fs::path(testing::TempDir()) / "bench.json";
   const std::string cmd = std::string(CAPSIM_BINARY) + " bench " + CAPSIM_SOURCE_DIR +
                           "/paper/scenes/validation.ini --set lattice.spacing=1.6e-6 --steps 5 --warmup 1 "
-                          "--repeats 1 --threads 1 --json > " + out.string();
+                          "--repeats 1 --threads 1 --json > " +
+                          out.string();
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   const auto j = nlohmann::json::parse(slurp(out));
   for (const char* key : {"particles", "steps", "ms_per_step", "particle_steps_per_second", "stage_ms_per_step",

@@ -6,8 +6,8 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <functional>
 #include <fstream>
+#include <functional>
 
 #include "common/error.hpp"
 #include "scene/overlap_check.hpp"
@@ -76,8 +76,8 @@ TEST(InitialOverlap, PlatesInsideTheShellStopTheRunBeforeItStarts) {
   const fs::path scene = fs::path(testing::TempDir()) / "overlap.ini";
   std::ofstream(scene) << "[lattice]\nspacing = 1.6e-6\n[repulsion]\nsigma_ratio = 0.3\n";
   const fs::path err = dir.string() + ".err";
-  const std::string cmd = std::string(CAPSIM_BINARY) + " run " + scene.string() + " -o " + dir.string() +
-                          " --quiet 2>" + err.string();
+  const std::string cmd =
+      std::string(CAPSIM_BINARY) + " run " + scene.string() + " -o " + dir.string() + " --quiet 2>" + err.string();
   const int status = std::system(cmd.c_str());
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 2);

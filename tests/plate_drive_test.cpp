@@ -129,11 +129,11 @@ TEST(PlateDrive, RampStartsAfterSettlingAndHoldsAtItsCap) {
 // The same ramp in a whole Simulation: the plate 20 um above an empty shell feels no load;
 // its trajectory is the analytical one plus the scheme's b sum(dt^3) / 6 over the adaptive steps.
 TEST(PlateDrive, ForceDrivenPlateOfASimulationFollowsTheRamp) {
-  Simulation sim(test::config_with({"lattice.spacing=1e-6", "capsule.outer_diameter=12e-6",
-                                    "capsule.inner_diameter=8e-6", "plates.width=16e-6", "fluid.enabled=false",
-                                    "plates.drive=force", "plates.force_rate=10", "plates.mass=1e-12",
-                                    "plates.damping_time=0", "plates.clearance=20e-6", "output.frame_interval=1e-5",
-                                    "output.observable_interval=1e-6"}));
+  Simulation sim(
+      test::config_with({"lattice.spacing=1e-6", "capsule.outer_diameter=12e-6", "capsule.inner_diameter=8e-6",
+                         "plates.width=16e-6", "fluid.enabled=false", "plates.drive=force", "plates.force_rate=10",
+                         "plates.mass=1e-12", "plates.damping_time=0", "plates.clearance=20e-6",
+                         "output.frame_interval=1e-5", "output.observable_interval=1e-6"}));
   const double z0 = sim.upper_plate().z(), b = 10.0 / 1e-12;
   double dt3 = 0;
   for (int n = 0; n < 300; ++n) {

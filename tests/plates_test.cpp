@@ -38,9 +38,9 @@ TEST(ForceDrive, PlateReachesForceBalanceWithTheCapsule) {
   // holds. The damped plate must come to rest where the capsule's load
   // balances it: mean load over the last 10 us within 2 % of 20 uN.
   const double target = 2e-5;
-  Simulation sim(test::config_with(test::coarse({"fluid.enabled=false", "plates.model=wall", "plates.drive=force",
-                                                 "plates.force_rate=2", "plates.max_force=2e-5",
-                                                 "plates.mass=1e-12", "plates.damping_time=2e-6"})));
+  Simulation sim(test::config_with(
+      test::coarse({"fluid.enabled=false", "plates.model=wall", "plates.drive=force", "plates.force_rate=2",
+                    "plates.max_force=2e-5", "plates.mass=1e-12", "plates.damping_time=2e-6"})));
   double sum = 0;
   int n = 0;
   while (sim.time() < 8e-5) {
@@ -61,8 +61,8 @@ constexpr double kSample = 0.0025;  // displacement between samples (fraction of
 
 // Force at fixed displacements of a coarse empty-shell compression to 30 %.
 std::vector<double> curve(const std::string& model) {
-  Simulation sim(test::config_with(test::coarse(
-      {"fluid.enabled=false", "plates.model=" + model, "plates.speed=0.1", "run.end_displacement=0.3"})));
+  Simulation sim(test::config_with(
+      test::coarse({"fluid.enabled=false", "plates.model=" + model, "plates.speed=0.1", "run.end_displacement=0.3"})));
   std::vector<double> f;
   while (sim.stop_reason().empty()) {
     sim.step();

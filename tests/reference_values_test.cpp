@@ -26,8 +26,7 @@ const std::map<std::string, std::function<double()>>& computations() {
       {"tait_B_Pa", [] { return TaitEOS(900, 1.1).B(); }},
       {"alpha_eq5", [] { return test::config_with({}).alpha(); }},
       {"lucy_w0_times_h3", [] { return LucyKernel(2.0).value(0.0) * 8.0; }},
-      {"repulsion_jump_at_sigma_over_eps_per_sigma",
-       [] { return RepulsivePair(1.0, 1.0, 12, 6).force(1.0 - 1e-15); }},
+      {"repulsion_jump_at_sigma_over_eps_per_sigma", [] { return RepulsivePair(1.0, 1.0, 12, 6).force(1.0 - 1e-15); }},
   };
   return table;
 }

@@ -1,10 +1,11 @@
 // Fluid release analysis (analysis/release_exits, release_analysis) on
 // hand-built particle sets and synthetic observable rows.
+#include "analysis/release_analysis.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "analysis/release_analysis.hpp"
 #include "analysis/release_exits.hpp"
 
 using namespace capsim;

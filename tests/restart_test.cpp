@@ -96,8 +96,8 @@ TEST(Restart, AfterACrashReachesTheUninterruptedStateBitForBit) {
   // the checkpoint are kept once, those after it are written again.
   expect_same_bits(raw(a, std::string(layout::kPosition) + "/step"), raw(b, std::string(layout::kPosition) + "/step"),
                    "frame steps");
-  expect_same_bits(raw(a, std::string(layout::kPosition) + "/value"),
-                   raw(b, std::string(layout::kPosition) + "/value"), "all frames");
+  expect_same_bits(raw(a, std::string(layout::kPosition) + "/value"), raw(b, std::string(layout::kPosition) + "/value"),
+                   "all frames");
   expect_same_bits(raw(a, std::string(layout::kObservables) + "/plate_force/value"),
                    raw(b, std::string(layout::kObservables) + "/plate_force/value"), "plate force rows");
   EXPECT_EQ(slurp(ref / "observables.csv"), slurp(cut / "observables.csv"));
@@ -105,9 +105,9 @@ TEST(Restart, AfterACrashReachesTheUninterruptedStateBitForBit) {
   const auto ja = nlohmann::json::parse(slurp(ref / "summary.json"));
   const auto jb = nlohmann::json::parse(slurp(cut / "summary.json"));
   EXPECT_GT(ja["bonds_broken"].get<long>(), 0);  // not a trivial window
-  for (const char* key : {"status", "steps", "peak_force_N", "displacement_at_peak", "first_break_step",
-                          "bonds_broken", "fluid_released_fraction", "final_displacement", "dt_min_s", "dt_max_s",
-                          "neighbor_builds", "rupture_displacement"})
+  for (const char* key : {"status", "steps", "peak_force_N", "displacement_at_peak", "first_break_step", "bonds_broken",
+                          "fluid_released_fraction", "final_displacement", "dt_min_s", "dt_max_s", "neighbor_builds",
+                          "rupture_displacement"})
     EXPECT_EQ(ja[key], jb[key]) << key;
   EXPECT_EQ(ja["restarts"].get<int>(), 0);
   EXPECT_EQ(jb["restarts"].get<int>(), 1);
@@ -148,8 +148,13 @@ TEST(Restart, RefusesADirectoryWithoutACheckpoint) {
   EXPECT_EQ(run_capsim("run --restart " + dir.string(), err), 2);
   EXPECT_NE(slurp(err).find(dir.string() + ": no checkpoint.h5 to restart from"), std::string::npos) << slurp(err);
   // A run made with checkpoints off has its files but still no checkpoint.
-  ASSERT_EQ(run_capsim("run --defaults --set lattice.spacing=1.6e-6 --set run.max_steps=5 --set output.checkpoint_interval=0 -o " +
-                       dir.string(), err), 0) << slurp(err);
+  ASSERT_EQ(
+      run_capsim(
+          "run --defaults --set lattice.spacing=1.6e-6 --set run.max_steps=5 --set output.checkpoint_interval=0 -o " +
+              dir.string(),
+          err),
+      0)
+      << slurp(err);
   EXPECT_TRUE(fs::exists(dir / "run.h5"));
   EXPECT_EQ(run_capsim("run --restart " + dir.string(), err), 2);
   EXPECT_NE(slurp(err).find("no checkpoint.h5 to restart from"), std::string::npos) << slurp(err);
@@ -161,7 +166,8 @@ TEST(Restart, RefusesACompletedRunAndSceneArguments) {
   ASSERT_EQ(run_capsim("run --defaults --set lattice.spacing=1.6e-6 --set run.max_steps=5 -o " + dir.string(), err), 0);
   EXPECT_EQ(run_capsim("run --restart " + dir.string(), err), 2);
   EXPECT_NE(slurp(err).find("the run has completed: reached run.max_steps; there is nothing to restart"),
-            std::string::npos) << slurp(err);
+            std::string::npos)
+      << slurp(err);
   EXPECT_EQ(run_capsim("run --restart " + dir.string() + " --set plates.speed=1", err), 2);
   EXPECT_NE(slurp(err).find("give no scene file and no --set"), std::string::npos) << slurp(err);
 }

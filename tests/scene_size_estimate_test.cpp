@@ -1,12 +1,13 @@
 // The up-front size estimate against the counts of scenes actually built, and
 // the refusal of a scene that cannot fit before any lattice loop runs.
+#include "scene/scene_size_estimate.hpp"
+
 #include <gtest/gtest.h>
 
 #include <chrono>
 
 #include "common/error.hpp"
 #include "scene/scene.hpp"
-#include "scene/scene_size_estimate.hpp"
 #include "test_support.hpp"
 
 using namespace capsim;

@@ -1,9 +1,10 @@
 // Scene building (scene/capsule_builder.cpp): counts, bonds, rest state.
+#include "scene/scene.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "scene/scene.hpp"
 #include "simulation/simulation.hpp"
 #include "test_support.hpp"
 
@@ -30,9 +31,12 @@ TEST(Scene, ShellSitesLieInTheShellAndBondsAreNearestAndNextNearest) {
   std::size_t nearest = 0, diagonal = 0;
   for (std::size_t b = 0; b < s.bonds.size(); ++b) {
     const double r0 = s.bonds.r0(b);
-    if (std::abs(r0 - dl) < 1e-12) ++nearest;
-    else if (std::abs(r0 - std::sqrt(2.0) * dl) < 1e-12) ++diagonal;
-    else ADD_FAILURE() << "bond " << b << " has r0 = " << r0;
+    if (std::abs(r0 - dl) < 1e-12)
+      ++nearest;
+    else if (std::abs(r0 - std::sqrt(2.0) * dl) < 1e-12)
+      ++diagonal;
+    else
+      ADD_FAILURE() << "bond " << b << " has r0 = " << r0;
   }
   EXPECT_GT(nearest, 0u);
   EXPECT_GT(diagonal, nearest);  // 12 diagonal vs 6 nearest neighbours per interior site

@@ -176,8 +176,10 @@ double block_youngs_modulus(int n, double a, double kb, double strain, double* r
     for (Eigen::SparseMatrix<double>::InnerIterator it(kfull, col); it; ++it) {
       const int r = static_cast<int>(it.row()), cc = static_cast<int>(it.col());
       if (free_of[r] < 0) continue;
-      if (free_of[cc] >= 0) ft.emplace_back(free_of[r], free_of[cc], it.value());
-      else rhs[free_of[r]] -= it.value() * u[cc];
+      if (free_of[cc] >= 0)
+        ft.emplace_back(free_of[r], free_of[cc], it.value());
+      else
+        rhs[free_of[r]] -= it.value() * u[cc];
     }
   Eigen::SparseMatrix<double> kff(nf, nf);
   kff.setFromTriplets(ft.begin(), ft.end());
@@ -231,8 +233,8 @@ TEST(ShellLattice, UniaxialBlockTestGivesFiveKbOverDL) {
   EXPECT_GT(e12, 0.9 * analytic);
   const double extrapolated = 2 * e12 - e6;
   EXPECT_NEAR(extrapolated, analytic, 5e-3 * analytic);
-  std::printf("[ block    ] E(n=6) %.4g MPa, E(n=12) %.4g MPa, extrapolated %.4g MPa, 5 kb / dL %.4g MPa\n",
-              e6 * 1e-6, e12 * 1e-6, extrapolated * 1e-6, analytic * 1e-6);
+  std::printf("[ block    ] E(n=6) %.4g MPa, E(n=12) %.4g MPa, extrapolated %.4g MPa, 5 kb / dL %.4g MPa\n", e6 * 1e-6,
+              e12 * 1e-6, extrapolated * 1e-6, analytic * 1e-6);
 }
 
 // Plane waves along x on the scene's shell: the restoring force that capsim's
@@ -277,6 +279,7 @@ TEST(ShellLattice, PlaneWaveSpeedsAreTheLatticeSoundSpeeds) {
   EXPECT_NEAR(c_trans, a * std::sqrt(2 * kb / m), 3e-3 * c_trans);
   EXPECT_NEAR(c_long, 109.0, 1.0);
   EXPECT_NEAR(c_trans, 63.0, 1.0);
-  std::printf("[ waves    ] longitudinal %.4g m/s (a sqrt(6 kb/m) = %.4g), transverse %.4g m/s (a sqrt(2 kb/m) = %.4g)\n",
-              c_long, a * std::sqrt(6 * kb / m), c_trans, a * std::sqrt(2 * kb / m));
+  std::printf(
+      "[ waves    ] longitudinal %.4g m/s (a sqrt(6 kb/m) = %.4g), transverse %.4g m/s (a sqrt(2 kb/m) = %.4g)\n",
+      c_long, a * std::sqrt(6 * kb / m), c_trans, a * std::sqrt(2 * kb / m));
 }

@@ -22,8 +22,7 @@ inline SceneConfig config_with(const std::vector<std::string>& overrides) {
 
 // A coarse capsule (about 1.7k shell, 1.5k fluid particles) that runs in seconds.
 inline std::vector<std::string> coarse(std::vector<std::string> extra = {}) {
-  std::vector<std::string> o{"lattice.spacing=1.6e-6", "output.frame_interval=1e-5",
-                             "output.observable_interval=1e-6"};
+  std::vector<std::string> o{"lattice.spacing=1.6e-6", "output.frame_interval=1e-5", "output.observable_interval=1e-6"};
   o.insert(o.end(), extra.begin(), extra.end());
   return o;
 }

@@ -2,13 +2,14 @@
 // and each stability limit of a real scene against a hand-computed value
 // (a spring network, the sound speed of a fluid at and above rho0, the viscosity),
 // or against the oracle where a hand value would be the code again (the force limit).
+#include "integrate/timestep_control.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-#include "integrate/timestep_control.hpp"
 #include "oracle/reference_forces.hpp"
 #include "simulation/simulation.hpp"
 #include "test_support.hpp"
@@ -22,9 +23,9 @@ TEST(TimestepController, SafetyTimesTheTightestLimitCappedAndGrowingAtMostTenPer
   l.viscous = 3e-9;
   l.stiffness = 6e-9;
   l.force = 5e-9;
-  EXPECT_DOUBLE_EQ(c.next(l, 0.0), 1.5e-9);      // 0.5 x viscous
-  EXPECT_DOUBLE_EQ(c.next(l, 1e-9), 1.1e-9);     // growth limited to 10 %
-  EXPECT_DOUBLE_EQ(c.next(l, 1e-8), 1.5e-9);     // shrinking is not limited
+  EXPECT_DOUBLE_EQ(c.next(l, 0.0), 1.5e-9);   // 0.5 x viscous
+  EXPECT_DOUBLE_EQ(c.next(l, 1e-9), 1.1e-9);  // growth limited to 10 %
+  EXPECT_DOUBLE_EQ(c.next(l, 1e-8), 1.5e-9);  // shrinking is not limited
   EXPECT_EQ(l.limiting_term(), "viscous diffusion");
   l.viscous = 1e300;
   EXPECT_EQ(l.limiting_term(), "acoustic CFL");
@@ -42,9 +43,9 @@ namespace {
 
 std::vector<std::string> small_shell(std::vector<std::string> extra) {
   // A shell three sites thick, so that some sites have all 6 + 12 neighbours.
-  std::vector<std::string> o{"lattice.spacing=1e-6", "capsule.outer_diameter=12e-6", "capsule.inner_diameter=6e-6",
-                             "plates.width=16e-6", "fluid.enabled=false", "output.frame_interval=1e-5",
-                             "output.observable_interval=1e-6"};
+  std::vector<std::string> o{
+      "lattice.spacing=1e-6", "capsule.outer_diameter=12e-6", "capsule.inner_diameter=6e-6",    "plates.width=16e-6",
+      "fluid.enabled=false",  "output.frame_interval=1e-5",   "output.observable_interval=1e-6"};
   o.insert(o.end(), extra.begin(), extra.end());
   return o;
 }
@@ -56,16 +57,16 @@ std::vector<std::string> small_shell(std::vector<std::string> extra) {
 // 6 + 12 bonds has S = 18 x 2 kb, so omega^2 = 2 S / m and dt = 2 / omega.
 TEST(StabilityLimits, SpringNetworkAtRest) {
   const double kb = 2.0, m = 1.5e-15;
-  Simulation sim(test::config_with(small_shell({"repulsion.epsilon=1e-30", "shell.spring_constant=2.0",
-                                                "shell.particle_mass=1.5e-15", "integrator.dt_max=1"})));
+  Simulation sim(test::config_with(small_shell(
+      {"repulsion.epsilon=1e-30", "shell.spring_constant=2.0", "shell.particle_mass=1.5e-15", "integrator.dt_max=1"})));
   const std::vector<std::int32_t> bonds = sim.bonds().intact_per_particle(sim.particles().size());
-  ASSERT_EQ(*std::max_element(bonds.begin(), bonds.end()), 18);  // some particle is fully bonded
+  ASSERT_EQ(*std::max_element(bonds.begin(), bonds.end()), 18);    // some particle is fully bonded
   const double expected = 2.0 / std::sqrt(2.0 * 18 * 2 * kb / m);  // 4.564e-9 s
   const StabilityLimits l = sim.stability_limits();
   EXPECT_NEAR(l.stiffness, expected, 1e-14 * expected);
   EXPECT_EQ(l.acoustic, 1e300);  // no fluid
   EXPECT_EQ(l.viscous, 1e300);
-  EXPECT_GT(l.force, 1e3 * expected);  // every bond at its rest length: no force to speak of
+  EXPECT_GT(l.force, 1e3 * expected);                       // every bond at its rest length: no force to speak of
   EXPECT_NEAR(sim.dt(), 0.5 * expected, 1e-14 * expected);  // integrator.safety = 0.5
   // Stretched by a step: every later dt is min(safety x tightest, dt_max, 1.1 x previous).
   for (int k = 0; k < 5; ++k) {
@@ -102,8 +103,9 @@ double lucy_w(double r, double h) {
   return q < 1 ? 105.0 / (16.0 * M_PI * h * h * h) * (1 + 3 * q) * std::pow(1 - q, 3) : 0.0;
 }
 std::vector<std::string> fluid_cube(std::vector<std::string> extra) {
-  std::vector<std::string> o{"scene.geometry=fluid_box", "fluid_box.side=6e-6", "lattice.spacing=1e-6",
-                             "plates.width=10e-6", "repulsion.epsilon=1e-30",  // the fluid alone "output.frame_interval=1e-5",
+  std::vector<std::string> o{"scene.geometry=fluid_box",       "fluid_box.side=6e-6",
+                             "lattice.spacing=1e-6",           "plates.width=10e-6",
+                             "repulsion.epsilon=1e-30",  // the fluid alone "output.frame_interval=1e-5",
                              "output.observable_interval=1e-6"};
   o.insert(o.end(), extra.begin(), extra.end());
   return o;

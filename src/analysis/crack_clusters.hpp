@@ -32,8 +32,8 @@ struct BondBreaks {
 };
 
 struct CrackRule {
-  double min_area = 0;       // m^2, a cluster is a crack from this fracture area on
-  double area_per_bond = 0;  // m^2 of fracture surface one broken bond stands for
+  double min_area = 0;            // m^2, a cluster is a crack from this fracture area on
+  double area_per_bond = 0;       // m^2 of fracture surface one broken bond stands for
   std::size_t min_bonds() const;  // ceil(min_area / area_per_bond), at least 1
 };
 
@@ -46,7 +46,7 @@ struct Crack {
   double born_time = -1;             // s
   int merged_into = -1;              // id of the crack it joined, -1 if it never did
   std::int64_t merged_step = -1;
-  double merged_time = -1;           // s
+  double merged_time = -1;  // s
 };
 
 struct CrackSet {

@@ -14,13 +14,13 @@
 namespace capsim {
 
 struct CrackGeometry {
-  double polar = 0;           // rad, polar angle of the midpoints' centroid from +z
-  double azimuth = 0;         // rad, azimuth of that centroid
-  double polar_min = 0;       // rad, smallest polar angle of a midpoint
-  double polar_max = 0;       // rad, largest
-  double azimuth_extent = 0;  // rad, shortest arc holding every midpoint's azimuth
-  double centroid_offset = 0; // -, |centroid| / mean |midpoint|: near 1 for a compact crack, near 0 for a ring
-  const char* band = "";      // latitude_band(polar)
+  double polar = 0;            // rad, polar angle of the midpoints' centroid from +z
+  double azimuth = 0;          // rad, azimuth of that centroid
+  double polar_min = 0;        // rad, smallest polar angle of a midpoint
+  double polar_max = 0;        // rad, largest
+  double azimuth_extent = 0;   // rad, shortest arc holding every midpoint's azimuth
+  double centroid_offset = 0;  // -, |centroid| / mean |midpoint|: near 1 for a compact crack, near 0 for a ring
+  const char* band = "";       // latitude_band(polar)
 };
 
 CrackGeometry crack_geometry(const std::vector<std::uint32_t>& bonds, const BondBreaks& record,

@@ -11,7 +11,8 @@ constexpr double kBondsPerFaceWithDiagonals = 5.0;
 
 CrackRule rule_for(const RunRecord& run, double factor) {
   if (!(factor > 0)) throw Error("minimum crack area factor " + std::to_string(factor) + ": expected > 0");
-  return {factor * run.shell_thickness * run.shell_thickness, area_per_broken_bond(run.spacing, run.next_nearest_bonds)};
+  return {factor * run.shell_thickness * run.shell_thickness,
+          area_per_broken_bond(run.spacing, run.next_nearest_bonds)};
 }
 
 Vec3 reference_shell_centroid(const RunRecord& run) {

@@ -23,7 +23,7 @@
 namespace capsim {
 
 struct FractureOptions {
-  double min_area_factor = 1.0;                     // -, minimum crack area in units of t^2
+  double min_area_factor = 1.0;                       // -, minimum crack area in units of t^2
   std::vector<double> sensitivity_factors{0.5, 2.0};  // -, further factors the mode is reported at
 };
 
@@ -37,8 +37,8 @@ struct CrackReport {
 };
 
 struct FractureSensitivity {
-  double factor = 0;      // -, x t^2
-  double min_area = 0;    // m^2
+  double factor = 0;    // -, x t^2
+  double min_area = 0;  // m^2
   std::size_t crack_count = 0;
   std::string mode;
 };
@@ -49,7 +49,7 @@ struct FractureAnalysis {
   std::vector<CrackReport> cracks;
   std::vector<std::int32_t> bond_crack;  // per bond, -1 intact or in no crack
   std::size_t broken = 0, in_cracks = 0, regions_final = 0;
-  Vec3 centre = Vec3::Zero();            // m, reference shell centroid
+  Vec3 centre = Vec3::Zero();  // m, reference shell centroid
   std::vector<FractureSensitivity> sensitivity;
 };
 

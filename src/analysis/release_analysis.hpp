@@ -22,9 +22,9 @@
 namespace capsim {
 
 struct ReleaseOptions {
-  SphereBins bins;                // direction histogram, equal-area bins
-  double onset_fraction = 0.01;   // -, f above which release has started (RunSummary::kRuptureFraction)
-  double onset_window = 0.10;     // -, plate travel in fractions of H0 after the onset
+  SphereBins bins;               // direction histogram, equal-area bins
+  double onset_fraction = 0.01;  // -, f above which release has started (RunSummary::kRuptureFraction)
+  double onset_window = 0.10;    // -, plate travel in fractions of H0 after the onset
 };
 
 struct ReleaseRate {
@@ -41,8 +41,8 @@ struct ReleaseAnalysis {
   DirectionDistribution directions;
   bool directions_defined = false;  // final fraction > onset_fraction and at least one exit
   ReleaseRate after_first_break, after_onset;
-  std::size_t exits = 0;          // fluid particles with an exit record
-  double final_fraction = 0;      // -, last row's fluid_released_fraction
+  std::size_t exits = 0;      // fluid particles with an exit record
+  double final_fraction = 0;  // -, last row's fluid_released_fraction
   std::string exit_source;
 };
 

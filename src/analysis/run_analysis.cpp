@@ -84,18 +84,21 @@ json release_details(const ReleaseAnalysis& r) {
   const DirectionDistribution& d = r.directions;
   const bool has_mean = r.directions_defined && d.mean_direction.norm() > 0;
   return {{"exit_source", r.exit_source},
-          {"direction_rule", "exit point of each released fluid particle about the shell centroid at its first "
-                             "release; uniformity index = 1 - |mean unit direction|; defined when more than "
-                             "1 % of the fluid is out at the end"},
-          {"mean_direction", has_mean ? json({d.mean_direction.x(), d.mean_direction.y(), d.mean_direction.z()})
-                                      : json(nullptr)},
+          {"direction_rule",
+           "exit point of each released fluid particle about the shell centroid at its first "
+           "release; uniformity index = 1 - |mean unit direction|; defined when more than "
+           "1 % of the fluid is out at the end"},
+          {"mean_direction",
+           has_mean ? json({d.mean_direction.x(), d.mean_direction.y(), d.mean_direction.z()}) : json(nullptr)},
           {"mean_direction_polar_angle_rad",
            has_mean ? json(std::acos(std::max(-1.0, std::min(1.0, d.mean_direction.z())))) : json(nullptr)},
           {"histogram", histogram_json(d)},
-          {"rate_after_first_break", rate_json(r.after_first_break, "first row at or after the first broken bond "
-                                                                    "to the last row")},
-          {"rate_after_onset", rate_json(r.after_onset, "first row with more than 1 % released, then 10 % of H0 "
-                                                        "of plate travel (or to the end of the run)")}};
+          {"rate_after_first_break", rate_json(r.after_first_break,
+                                               "first row at or after the first broken bond "
+                                               "to the last row")},
+          {"rate_after_onset", rate_json(r.after_onset,
+                                         "first row with more than 1 % released, then 10 % of H0 "
+                                         "of plate travel (or to the end of the run)")}};
 }
 
 }  // namespace

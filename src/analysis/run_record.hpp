@@ -21,16 +21,16 @@ struct ObservableSeries {
 };
 
 struct RunRecord {
-  double spacing = 0;                // m, dL
-  double shell_thickness = 0;        // m, (outer - inner diameter) / 2
-  bool next_nearest_bonds = true;    // the bond network's families (area per broken bond)
+  double spacing = 0;              // m, dL
+  double shell_thickness = 0;      // m, (outer - inner diameter) / 2
+  bool next_nearest_bonds = true;  // the bond network's families (area per broken bond)
   std::size_t fluid_particles = 0;
-  std::vector<Vec3> reference;       // m, every particle at the first frame (t = 0)
+  std::vector<Vec3> reference;                   // m, every particle at the first frame (t = 0)
   std::uint32_t shell_begin = 0, shell_end = 0;  // index range of the shell block
   BondBreaks bonds;
   ObservableSeries observables;
-  FluidExits exits;                  // per particle
-  std::string exit_source;           // how exits were recorded (observations or frames)
+  FluidExits exits;         // per particle
+  std::string exit_source;  // how exits were recorded (observations or frames)
 };
 
 }  // namespace capsim

@@ -32,8 +32,8 @@ nlohmann::json RunSummary::to_json(const Simulation& sim, double wall_seconds, i
   j["status"] = status;
   j["peak_force_N"] = peak_force_;
   j["displacement_at_peak"] = displacement_at_peak_;
-  j["first_break_displacement"] = sim.first_break_step() >= 0 ? nlohmann::json(sim.first_break_displacement())
-                                                              : nlohmann::json(nullptr);
+  j["first_break_displacement"] =
+      sim.first_break_step() >= 0 ? nlohmann::json(sim.first_break_displacement()) : nlohmann::json(nullptr);
   j["first_break_step"] = sim.first_break_step();
   const bool ruptured = rupture_displacement_ >= 0;
   j["rupture_displacement"] = ruptured ? nlohmann::json(rupture_displacement_) : nlohmann::json(nullptr);
@@ -56,7 +56,7 @@ nlohmann::json RunSummary::to_json(const Simulation& sim, double wall_seconds, i
   j["threads"] = threads;
   j["particle_steps_per_second"] = wall_seconds > 0 ? particle_steps / wall_seconds : 0.0;
   j["neighbor_builds"] = sim.neighbors().builds();
-  j["stage_seconds"] = {{"neighbor", t.neighbor}, {"density", t.density}, {"sph", t.sph}, {"bonds", t.bonds},
+  j["stage_seconds"] = {{"neighbor", t.neighbor},   {"density", t.density},     {"sph", t.sph},      {"bonds", t.bonds},
                         {"repulsion", t.repulsion}, {"integrate", t.integrate}, {"output", t.output}};
   j["fluid_particle_mass_kg"] = sim.scene().fluid_particle_mass;
   j["spring_constant_N_per_m"] = sim.config().shell.kb();

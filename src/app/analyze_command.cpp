@@ -3,8 +3,8 @@
 #include <boost/program_options.hpp>
 #include <cerrno>
 #include <cmath>
-#include <cstring>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -55,7 +55,8 @@ nlohmann::json read_summary(const fs::path& path) {
 
 void write_summary(const fs::path& path, const nlohmann::json& j) {
   std::ofstream out(path);
-  if (!(out << j.dump(2) << "\n")) throw IoError(path.string() + ": cannot write (" + std::strerror(errno ? errno : EIO) + ")");
+  if (!(out << j.dump(2) << "\n"))
+    throw IoError(path.string() + ": cannot write (" + std::strerror(errno ? errno : EIO) + ")");
 }
 
 // Runs `read` on run.h5; an error of HDF5 or of the record reader gets the file's name.

@@ -96,22 +96,26 @@ nlohmann::json summarize(const BenchScene& s, int threads, std::vector<Measureme
                       {"bonds_broken_in_window", med.broken},
                       {"neighbor_builds_per_step", double(med.neighbor_builds) / double(med.steps)},
                       {"peak_rss_bytes", peak_rss_bytes()}};
-  j["stage_ms_per_step"] = {{"neighbor", per_step(med.stages.neighbor)}, {"density", per_step(med.stages.density)},
-                            {"sph", per_step(med.stages.sph)},           {"bonds", per_step(med.stages.bonds)},
-                            {"repulsion", per_step(med.stages.repulsion)}, {"integrate", per_step(med.stages.integrate)},
+  j["stage_ms_per_step"] = {{"neighbor", per_step(med.stages.neighbor)},
+                            {"density", per_step(med.stages.density)},
+                            {"sph", per_step(med.stages.sph)},
+                            {"bonds", per_step(med.stages.bonds)},
+                            {"repulsion", per_step(med.stages.repulsion)},
+                            {"integrate", per_step(med.stages.integrate)},
                             {"output", per_step(med.stages.output)}};
   return j;
 }
 
 void print_text(const nlohmann::json& j) {
   const auto& st = j["stage_ms_per_step"];
-  std::printf("%-30s T=%d  N=%7zu  %8.3f ms/step  %6.2f M particle-steps/s  %6.1f ns/particle-step"
-              "  [neigh %.3f dens %.3f sph %.3f bonds %.3f rep %.3f integ %.3f ms; %.3f builds/step]\n",
-              j["scene"].get<std::string>().c_str(), j["threads"].get<int>(), j["particles"].get<std::size_t>(),
-              j["ms_per_step"].get<double>(), 1e-6 * j["particle_steps_per_second"].get<double>(),
-              j["ns_per_particle_step"].get<double>(), st["neighbor"].get<double>(), st["density"].get<double>(),
-              st["sph"].get<double>(), st["bonds"].get<double>(), st["repulsion"].get<double>(),
-              st["integrate"].get<double>(), j["neighbor_builds_per_step"].get<double>());
+  std::printf(
+      "%-30s T=%d  N=%7zu  %8.3f ms/step  %6.2f M particle-steps/s  %6.1f ns/particle-step"
+      "  [neigh %.3f dens %.3f sph %.3f bonds %.3f rep %.3f integ %.3f ms; %.3f builds/step]\n",
+      j["scene"].get<std::string>().c_str(), j["threads"].get<int>(), j["particles"].get<std::size_t>(),
+      j["ms_per_step"].get<double>(), 1e-6 * j["particle_steps_per_second"].get<double>(),
+      j["ns_per_particle_step"].get<double>(), st["neighbor"].get<double>(), st["density"].get<double>(),
+      st["sph"].get<double>(), st["bonds"].get<double>(), st["repulsion"].get<double>(), st["integrate"].get<double>(),
+      j["neighbor_builds_per_step"].get<double>());
   std::fflush(stdout);
 }
 
@@ -156,8 +160,10 @@ int bench_main(int argc, char** argv) {
       nlohmann::json j = summarize(s, t, runs);
       j["build_flags"] = CAPSIM_CXX_FLAGS;
       j["capsim_version"] = kVersion;
-      if (json) std::printf("%s\n", j.dump().c_str());
-      else print_text(j);
+      if (json)
+        std::printf("%s\n", j.dump().c_str());
+      else
+        print_text(j);
     }
   return 0;
 }

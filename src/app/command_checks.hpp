@@ -14,8 +14,9 @@ namespace capsim {
 inline std::string chosen_scene(const std::string& scene, bool defaults, const std::string& command) {
   if (!scene.empty() && defaults) throw Error(command + ": give a scene file or --defaults, not both");
   if (scene.empty() && !defaults)
-    throw Error(command + ": no scene given: give a scene file (e.g. paper/scenes/validation.ini), or --defaults "
-                          "for the built-in defaults (the paper's validation scene)");
+    throw Error(command +
+                ": no scene given: give a scene file (e.g. paper/scenes/validation.ini), or --defaults "
+                "for the built-in defaults (the paper's validation scene)");
   return scene;
 }
 

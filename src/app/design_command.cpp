@@ -1,16 +1,17 @@
 #include "app/design_command.hpp"
 
+#include <unistd.h>
+
 #include <Eigen/Dense>
 #include <boost/program_options.hpp>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <cstdlib>
 #include <memory>
 #include <set>
 #include <sstream>
-#include <unistd.h>
 
 #include "app/command_checks.hpp"
 #include "app/stop_signal.hpp"
@@ -93,8 +94,7 @@ DesignOptions parse_options(int argc, char** argv, bool& help) {
       "set", po::value(&o.sets)->composing(), "override a key of every run: section.key=value")(
       "launcher", po::value(&o.launcher),
       "words put before each run's command, split at spaces (e.g. 'srun -n1 -c1 --exact' inside a SLURM "
-      "allocation); a run lost to it is started once more")(
-      "output,o", po::value(&o.output_dir), "output directory");
+      "allocation); a run lost to it is started once more")("output,o", po::value(&o.output_dir), "output directory");
   po::positional_options_description pos;
   pos.add("scene", 1);
   po::variables_map vm;
@@ -134,7 +134,8 @@ std::vector<DesignTarget> targets_of(const DesignOptions& o) {
       if (d.key == key) throw Error("--target: '" + key + "' is targeted twice");
     t.push_back({key, positive_number(kv.substr(eq + 1), "--target " + key), "(summary.json)"});
   }
-  if (t.empty()) throw Error("design: give a target (--target-peak-force F, --target-displacement D or --target KEY=V)");
+  if (t.empty())
+    throw Error("design: give a target (--target-peak-force F, --target-displacement D or --target KEY=V)");
   if (t.size() > 2) throw Error("design: at most two targets (one per free parameter)");
   return t;
 }
@@ -318,8 +319,8 @@ class DesignSession {
         } else {
           argv.emplace_back("--overwrite");
         }
-        std::fprintf(stderr, "design: run-%d lost (%s); starting it again%s\n", r.index,
-                     exit_text(exits[i]).c_str(), restart ? " from its checkpoint" : "");
+        std::fprintf(stderr, "design: run-%d lost (%s); starting it again%s\n", r.index, exit_text(exits[i]).c_str(),
+                     restart ? " from its checkpoint" : "");
         again.push_back(command_for(argv, log));
         Attempt next;
         next.how = restart ? "restart" : "overwrite";
@@ -338,8 +339,8 @@ class DesignSession {
       RunRecord& r = batch[i];
       r.exit = exits[i];
       if (r.attempts.back().lost && r.exit.error != "skipped" && !stop())
-        r.exit.error = "lost to the launcher in " + std::to_string(r.attempts.size()) + " attempts (last: " +
-                       exit_text(r.exit) + "); see " + r.attempts.back().log;
+        r.exit.error = "lost to the launcher in " + std::to_string(r.attempts.size()) +
+                       " attempts (last: " + exit_text(r.exit) + "); see " + r.attempts.back().log;
       if (r.exit.error.empty()) r.response = read_run_response(r.dir);
       try {
         for (const DesignTarget& t : setup_.targets) r.outcomes.push_back(outcome_of(r.response, t.key));
@@ -408,8 +409,8 @@ class DesignSession {
       hi = std::max(hi, runs_[i].values[0]);
       const Outcome& o = runs_[i].outcomes[0];
       if (o.kind == Outcome::Kind::None) continue;
-      if (extreme < 0 || (side > 0 ? o.value > runs_[extreme].outcomes[0].value
-                                   : o.value < runs_[extreme].outcomes[0].value))
+      if (extreme < 0 ||
+          (side > 0 ? o.value > runs_[extreme].outcomes[0].value : o.value < runs_[extreme].outcomes[0].value))
         extreme = i;
     }
     std::string s = t.key + " = " + sci(t.value) + " " + t.unit + " is " + (side > 0 ? "above" : "below") +
@@ -454,20 +455,27 @@ class DesignSession {
       case SearchStatus::Unreachable:
         result_.message = one_d() ? reached_text(rep.unreachable_side)
                                   : "the Newton step toward the targets leaves the bounds: the targets need "
-                                    "parameters outside --bounds (best " + best + ")";
+                                    "parameters outside --bounds (best " +
+                                        best + ")";
         break;
-      case SearchStatus::NoData: result_.message = failures_text(); break;
+      case SearchStatus::NoData:
+        result_.message = failures_text();
+        break;
       case SearchStatus::MaxRuns:
-        result_.message = "--max-runs " + std::to_string(setup_.max_runs) + " reached before the tolerance; best " + best;
+        result_.message =
+            "--max-runs " + std::to_string(setup_.max_runs) + " reached before the tolerance; best " + best;
         break;
       case SearchStatus::Stalled:
         result_.message = one_d() ? "the bracket [" + sci(setup_.free[0].from_search(rep.bracket_lo)) + ", " +
                                         sci(setup_.free[0].from_search(rep.bracket_hi)) +
                                         "] shrank to the noise step without meeting the tolerance: the response "
-                                        "jumps across the target there (best " + best + ")"
+                                        "jumps across the target there (best " +
+                                        best + ")"
                                   : "Newton steps stopped reducing the error (best " + best + ")";
         break;
-      case SearchStatus::Running: result_.message = "search did not finish"; break;
+      case SearchStatus::Running:
+        result_.message = "search did not finish";
+        break;
     }
     if (!missing_report_keys_.empty()) {
       result_.message += "; --report keys not in summary.json:";
@@ -531,8 +539,9 @@ class DesignSession {
     }
     for (const MonotonicityCheck& m : result_.monotonicity)
       if (!m.holds())
-        result_.warnings.push_back("the response is not monotone in the free parameter over these runs (the "
-                                   "bracket search assumes it is): the result may be one of several solutions");
+        result_.warnings.push_back(
+            "the response is not monotone in the free parameter over these runs (the "
+            "bracket search assumes it is): the result may be one of several solutions");
   }
 
   // |dx_j| <= sum_i |(J^-1)_ji| (|error_i| + noise_i): how far the final point may be from the exact solution.
@@ -570,8 +579,8 @@ class DesignSession {
       points.push_back({r.x[0], o.value, u, r.index});
     }
     const PowerLawFit fit = fit_power_law(xs, ys);
-    result_.sensitivity = fit.points >= 2 ? std::vector<std::vector<double>>{{fit.slope}}
-                                          : std::vector<std::vector<double>>{};
+    result_.sensitivity =
+        fit.points >= 2 ? std::vector<std::vector<double>>{{fit.slope}} : std::vector<std::vector<double>>{};
     result_.scatter[0] = fit.max_residual;
     result_.parameter_uncertainty.assign(1, NAN);
     if (result_.best >= 0 && fit.points >= 2 && fit.slope != 0) {

@@ -36,7 +36,8 @@ const char* kUsage =
     "  run --restart OUTDIR [--threads N] [--quiet]   continue an interrupted run from its checkpoint\n"
     "  check SCENE|--defaults [--set k=v]...   validate a scene and print its particle counts\n"
     "  analyze RUNDIR [-o OUTDIR]         recompute the fracture and release analysis of a run\n"
-    "  design SCENE|--defaults --target-peak-force F [--free E,r_max] -o DIR   find shell parameters (capsim design --help)\n"
+    "  design SCENE|--defaults --target-peak-force F [--free E,r_max] -o DIR   find shell parameters (capsim design "
+    "--help)\n"
     "  render RUN.h5 [options] -o out.png     draw a frame (capsim render --help)\n"
     "  bench [--scene FILE|--defaults] [--steps N] [--threads T...] [--json]   time steps (median of repeats)\n"
     "  export-lammps SCENE|--defaults [--set k=v]... -o DIR   LAMMPS data file + input script of the scene\n"
@@ -64,15 +65,15 @@ int cmd_run(int argc, char** argv) {
       "set", po::value(&o.overrides)->composing(), "override a key: section.key=value")(
       "output,o", po::value(&o.output_dir), "output directory")(
       "restart", po::value(&o.restart_dir), "continue the run in this output directory from its checkpoint")(
-      "threads", po::value(&o.threads), "OpenMP threads")(
-      "overwrite", po::bool_switch(&o.overwrite), "replace the run that OUTDIR already holds")("quiet,q", po::bool_switch(&o.quiet), "no progress output")(
-      "crash-after-steps", po::value(&o.crash_after_steps), "tests only: exit abruptly after this step");
+      "threads", po::value(&o.threads), "OpenMP threads")("overwrite", po::bool_switch(&o.overwrite),
+                                                          "replace the run that OUTDIR already holds")(
+      "quiet,q", po::bool_switch(&o.quiet), "no progress output")("crash-after-steps", po::value(&o.crash_after_steps),
+                                                                  "tests only: exit abruptly after this step");
   const po::variables_map vm = parse(argc, argv, opts);
   if (vm.count("threads")) check_threads(o.threads, "run");
   if (o.restart_dir.empty() && !vm.count("output"))
     throw po::error("the option '--output' is required (or --restart OUTDIR to continue a run)");
-  if (!o.restart_dir.empty() && vm.count("output"))
-    throw Error("--restart OUTDIR writes into OUTDIR: give no -o");
+  if (!o.restart_dir.empty() && vm.count("output")) throw Error("--restart OUTDIR writes into OUTDIR: give no -o");
   if (!o.restart_dir.empty() && o.overwrite) throw Error("--restart continues the run in OUTDIR: give no --overwrite");
   if (!o.restart_dir.empty() && defaults)
     throw Error("--restart continues a run with the configuration stored in its run.h5: give no --defaults");
@@ -97,12 +98,13 @@ int cmd_check(int argc, char** argv) {
   const Scene s = build_scene(c);  // refuses a scene too large for this machine first
   const SceneSizeEstimate e = estimate_scene_size(c);
   const std::optional<double> available = available_memory_bytes();
-  std::printf("scene ok: %s\nfluid %u, shell %u, plate %u particles, %zu bonds\nkb = %.6g N/m, h = %.6g m, "
-              "sigma = %.6g m, alpha = %.6g, fluid mass = %.6g kg\nmemory estimate %s (%s available)\n\n%s",
-              c.name.c_str(), s.particles.fluid.size(), s.particles.shell.size(),
-              s.particles.lower_plate.size() + s.particles.upper_plate.size(), s.bonds.size(), c.shell.kb(),
-              c.support_radius(), c.sigma(), c.alpha(), s.fluid_particle_mass, format_bytes(e.bytes).c_str(),
-              available ? format_bytes(*available).c_str() : "unknown", c.resolved_ini.c_str());
+  std::printf(
+      "scene ok: %s\nfluid %u, shell %u, plate %u particles, %zu bonds\nkb = %.6g N/m, h = %.6g m, "
+      "sigma = %.6g m, alpha = %.6g, fluid mass = %.6g kg\nmemory estimate %s (%s available)\n\n%s",
+      c.name.c_str(), s.particles.fluid.size(), s.particles.shell.size(),
+      s.particles.lower_plate.size() + s.particles.upper_plate.size(), s.bonds.size(), c.shell.kb(), c.support_radius(),
+      c.sigma(), c.alpha(), s.fluid_particle_mass, format_bytes(e.bytes).c_str(),
+      available ? format_bytes(*available).c_str() : "unknown", c.resolved_ini.c_str());
   return 0;
 }
 
@@ -112,17 +114,17 @@ int cmd_export_lammps(int argc, char** argv) {
   std::vector<std::string> sets;
   po::options_description opts("export-lammps options");
   opts.add_options()("scene", po::value(&scene), "scene file")("set", po::value(&sets)->composing(), "override")(
-      "output,o", po::value(&dir)->required(), "output directory")(
-      "defaults", po::bool_switch(&defaults), "use the built-in default scene");
+      "output,o", po::value(&dir)->required(), "output directory")("defaults", po::bool_switch(&defaults),
+                                                                   "use the built-in default scene");
   parse(argc, argv, opts);
   chosen_scene(scene, defaults, "export-lammps");
   const LammpsExport e = export_lammps(load_scene_file(scene, sets), dir);
-  for (const std::string& w : e.warnings) std::fprintf(stderr, "capsim export-lammps: warning: not exported: %s\n", w.c_str());
+  for (const std::string& w : e.warnings)
+    std::fprintf(stderr, "capsim export-lammps: warning: not exported: %s\n", w.c_str());
   std::printf("wrote %s and %s (%zu bond types); run: cd %s && lmp -in in.capsule [-var steps N] (default %ld)\n",
               e.data_file.c_str(), e.input_file.c_str(), e.bond_types, dir.c_str(), e.default_steps);
   return 0;
 }
-
 
 int dispatch(const std::string& cmd, int argc, char** argv) {
   if (cmd == "run") return cmd_run(argc - 1, argv + 1);
@@ -136,9 +138,12 @@ int dispatch(const std::string& cmd, int argc, char** argv) {
 #endif
   if (cmd == "config-doc" || cmd == "--version" || cmd == "--help" || cmd == "-h" || cmd == "help") {
     if (argc > 2) throw Error(cmd + " takes no arguments (got '" + argv[2] + "')");
-    if (cmd == "config-doc") std::fputs(config_reference_markdown().c_str(), stdout);
-    else if (cmd == "--version") std::printf("capsim %s\n", kVersion);
-    else std::fputs(kUsage, stdout);
+    if (cmd == "config-doc")
+      std::fputs(config_reference_markdown().c_str(), stdout);
+    else if (cmd == "--version")
+      std::printf("capsim %s\n", kVersion);
+    else
+      std::fputs(kUsage, stdout);
     return exit_status::kDone;
   }
   std::fprintf(stderr, "capsim: error: unknown command '%s'\n%s", cmd.c_str(), kUsage);
@@ -166,8 +171,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "capsim: error: %s\n", e.what());
     return exit_status::kBadInput;
   } catch (const std::bad_alloc&) {
-    std::fprintf(stderr, "capsim: error: out of memory (an allocation failed; the scene's estimate fitted the "
-                         "memory available when it started): use fewer particles or free memory\n");
+    std::fprintf(stderr,
+                 "capsim: error: out of memory (an allocation failed; the scene's estimate fitted the "
+                 "memory available when it started): use fewer particles or free memory\n");
     return exit_status::kOutOfMemory;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "capsim: error: internal error: %s (a bug in capsim; please report it)\n", e.what());

@@ -8,8 +8,12 @@
 namespace capsim {
 
 Progress::Progress(double end_displacement, double max_time, bool quiet)
-    : end_displacement_(end_displacement), max_time_(max_time), quiet_(quiet), tty_(isatty(STDERR_FILENO) != 0),
-      start_(std::chrono::steady_clock::now()), last_(start_) {}
+    : end_displacement_(end_displacement),
+      max_time_(max_time),
+      quiet_(quiet),
+      tty_(isatty(STDERR_FILENO) != 0),
+      start_(std::chrono::steady_clock::now()),
+      last_(start_) {}
 
 void Progress::update(const Observables& o) {
   if (quiet_) return;

@@ -43,8 +43,12 @@ double next_multiple(double t, double interval) { return (std::floor(t / interva
 class RunOutputs {
  public:
   RunOutputs(const fs::path& dir, const Simulation& sim, const RunMetadata& meta)
-      : dir_(dir), meta_(meta), h5_(dir / "run.h5", sim, meta), csv_((dir / "observables.csv").string()),
-        summary_(sim.bonds().size(), sim.particles().fluid.size() > 0), exits_(sim.particles().size()),
+      : dir_(dir),
+        meta_(meta),
+        h5_(dir / "run.h5", sim, meta),
+        csv_((dir / "observables.csv").string()),
+        summary_(sim.bonds().size(), sim.particles().fluid.size() > 0),
+        exits_(sim.particles().size()),
         frame_interval_(sim.config().output.frame_interval),
         observable_interval_(sim.config().output.observable_interval),
         checkpoint_interval_(sim.config().output.checkpoint_every()) {
@@ -54,9 +58,12 @@ class RunOutputs {
   // Restart: run.h5 and observables.csv keep what was written up to the
   // checkpoint; the schedule and the summary go on from where it stood.
   RunOutputs(const fs::path& dir, const Simulation& sim, const RunMetadata& meta, const Checkpoint& from)
-      : dir_(dir), meta_(meta), h5_(dir / "run.h5.restart", sim, meta),
+      : dir_(dir),
+        meta_(meta),
+        h5_(dir / "run.h5.restart", sim, meta),
         csv_(prepared_csv(dir / "observables.csv", from.state.step), true),
-        summary_(sim.bonds().size(), sim.particles().fluid.size() > 0), exits_(from.progress.exits),
+        summary_(sim.bonds().size(), sim.particles().fluid.size() > 0),
+        exits_(from.progress.exits),
         frame_interval_(sim.config().output.frame_interval),
         observable_interval_(sim.config().output.observable_interval),
         checkpoint_interval_(sim.config().output.checkpoint_every()) {
@@ -139,11 +146,17 @@ class RunOutputs {
     j["restarts"] = restarts_;
     if (failure) {
       const BlowUpReport& r = *failure;
-      j["failure"] = {{"step", r.step}, {"time_s", r.time}, {"particle", r.particle}, {"kind", r.kind},
+      j["failure"] = {{"step", r.step},
+                      {"time_s", r.time},
+                      {"particle", r.particle},
+                      {"kind", r.kind},
                       {"position_m", {r.position.x(), r.position.y(), r.position.z()}},
                       {"velocity_m_per_s", {r.velocity.x(), r.velocity.y(), r.velocity.z()}},
-                      {"cause", r.cause}, {"term", r.term}, {"term_force_N", r.term_force},
-                      {"last_good_step", sim.step_count()}, {"last_good_time_s", sim.time()}};
+                      {"cause", r.cause},
+                      {"term", r.term},
+                      {"term_force_N", r.term_force},
+                      {"last_good_step", sim.step_count()},
+                      {"last_good_time_s", sim.time()}};
       j["final_frame"] = "last good state before the failure";
     }
     // The fracture and release analysis from run.h5, written into it with the
@@ -173,8 +186,8 @@ class RunOutputs {
     sync_path(dir_ / "observables.csv");
     Checkpoint c;
     sim.save_state(c.state);
-    c.progress = {next_observable_, next_frame_, next_checkpoint_, last_observed_step_, summary_.state(),
-                  wall_seconds(), restarts_, exits_.exits()};
+    c.progress = {next_observable_, next_frame_,    next_checkpoint_, last_observed_step_,
+                  summary_.state(), wall_seconds(), restarts_,        exits_.exits()};
     c.config = sim.config().resolved_ini;
     c.scene_name = sim.config().name;
     c.scene_file = meta_.scene_file;
@@ -280,7 +293,8 @@ StoredRun read_stored_run(const fs::path& run_file) {
   if (!h5::exists(f.id(), layout::kParameters))
     throw Error(run_file.string() + ": not a capsim run file (no " + layout::kParameters + ")");
   h5::Handle params = h5::open_group(f.id(), layout::kParameters);
-  StoredRun stored{h5::read_string_attribute(params.id(), "config"), h5::read_string_attribute(params.id(), "scene_file"),
+  StoredRun stored{h5::read_string_attribute(params.id(), "config"),
+                   h5::read_string_attribute(params.id(), "scene_file"),
                    h5::read_string_attribute(params.id(), "status"), author_from_environment()};
   // A restart keeps the run's author (files written before it was recorded have none).
   if (h5::exists(f.id(), "/h5md/author")) {
@@ -293,13 +307,15 @@ StoredRun read_stored_run(const fs::path& run_file) {
 int restart_run(const RunOptions& options) {
   const fs::path dir(options.restart_dir);
   if (!options.scene.empty() || !options.overrides.empty())
-    throw Error("--restart continues a run with the configuration stored in its run.h5: give no scene file and "
-                "no --set");
+    throw Error(
+        "--restart continues a run with the configuration stored in its run.h5: give no scene file and "
+        "no --set");
   if (!fs::is_directory(dir)) throw Error(dir.string() + ": no such run directory to restart");
   const OutputFolder folder(dir, FolderUse::kRestart);
   const fs::path ckpt_path = dir / kCheckpointFile;
   if (!fs::exists(ckpt_path))
-    throw Error(dir.string() + ": no " + kCheckpointFile + " to restart from (not a capsim run directory, or the "
+    throw Error(dir.string() + ": no " + kCheckpointFile +
+                " to restart from (not a capsim run directory, or the "
                 "run had output.checkpoint_interval = 0)");
   const StoredRun stored = read_stored_run(dir / "run.h5");
   if (stored.status.rfind("completed", 0) == 0)
@@ -307,7 +323,8 @@ int restart_run(const RunOptions& options) {
   const Checkpoint ckpt = read_checkpoint(ckpt_path);
   if (ckpt.config != stored.config)
     throw Error(ckpt_path.string() + " and run.h5 hold different configurations: they are not from the same run");
-  ConfigSource source = ConfigSource::from_text(stored.config, (dir / "run.h5").string() + " [/parameters/capsim config]");
+  ConfigSource source =
+      ConfigSource::from_text(stored.config, (dir / "run.h5").string() + " [/parameters/capsim config]");
   SceneConfig config = load_scene_config(source);
   config.name = ckpt.scene_name;
   if (config.resolved_ini != stored.config)
@@ -315,9 +332,10 @@ int restart_run(const RunOptions& options) {
 
   const int threads = options.threads > 0 ? options.threads : static_cast<int>(ckpt.threads);
   if (threads != ckpt.threads)
-    std::fprintf(stderr, "capsim: warning: restarting with %d threads; the checkpoint was written with %lld, so "
-                 "the result will not be bit-identical to an uninterrupted run\n", threads,
-                 static_cast<long long>(ckpt.threads));
+    std::fprintf(stderr,
+                 "capsim: warning: restarting with %d threads; the checkpoint was written with %lld, so "
+                 "the result will not be bit-identical to an uninterrupted run\n",
+                 threads, static_cast<long long>(ckpt.threads));
   use_threads(threads);
   Simulation sim(config);
   sim.restore(ckpt.state);

@@ -14,8 +14,8 @@ struct RunOptions {
   std::string output_dir = "out";
   int threads = 0;  // 0: 1 for a new run, the checkpoint's count for a restart
   bool quiet = false;
-  bool overwrite = false;              // --overwrite: replace the run OUTDIR already holds
-  std::string restart_dir;             // --restart OUTDIR: continue that run from its checkpoint
+  bool overwrite = false;               // --overwrite: replace the run OUTDIR already holds
+  std::string restart_dir;              // --restart OUTDIR: continue that run from its checkpoint
   std::int64_t crash_after_steps = -1;  // test hook: _exit() after this step, as kill -9 would
 };
 

@@ -43,8 +43,7 @@ Scan scan(const std::string& text, const std::string& path) {
     }
     const auto eq = t.find('=');
     if (eq == std::string::npos || t.front() == '[')
-      throw Error(path + ":" + std::to_string(n) + ": '" + t +
-                  "': expected a [section] header or a key = value line");
+      throw Error(path + ":" + std::to_string(n) + ": '" + t + "': expected a [section] header or a key = value line");
     const std::string key = trim(t.substr(0, eq));
     if (key.empty()) throw Error(path + ":" + std::to_string(n) + ": '" + t + "': no key before '='");
     out.key_lines.emplace(section.empty() ? key : section + "." + key, n);
@@ -65,11 +64,16 @@ std::size_t invalid_utf8_at(const std::string& text) {
     const unsigned c = b[i];
     std::size_t len = 0;
     unsigned min = 0;
-    if (c < 0x80) len = 1;
-    else if ((c & 0xE0) == 0xC0) len = 2, min = 0x80;
-    else if ((c & 0xF0) == 0xE0) len = 3, min = 0x800;
-    else if ((c & 0xF8) == 0xF0) len = 4, min = 0x10000;
-    else return i;
+    if (c < 0x80)
+      len = 1;
+    else if ((c & 0xE0) == 0xC0)
+      len = 2, min = 0x80;
+    else if ((c & 0xF0) == 0xE0)
+      len = 3, min = 0x800;
+    else if ((c & 0xF8) == 0xF0)
+      len = 4, min = 0x10000;
+    else
+      return i;
     if (i + len > n) return i;
     unsigned cp = len == 1 ? c : c & (0x7F >> len);
     for (std::size_t k = 1; k < len; ++k) {
@@ -145,8 +149,7 @@ ConfigSource ConfigSource::from_text(const std::string& text, const std::string&
   for (const auto& opt : parsed.options) {
     const auto it = lines.find(opt.string_key);
     const std::string origin = path + ":" + (it == lines.end() ? "?" : std::to_string(it->second));
-    if (s.entries_.count(opt.string_key))
-      throw Error(origin + ": key '" + opt.string_key + "' is given twice");
+    if (s.entries_.count(opt.string_key)) throw Error(origin + ": key '" + opt.string_key + "' is given twice");
     if (opt.string_key.find('.') == std::string::npos)
       throw Error(origin + ": key '" + opt.string_key +
                   "' is outside any [section]; expected 'section.key' form, e.g. [fluid] sound_speed");

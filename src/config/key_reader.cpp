@@ -42,8 +42,8 @@ bool Range::contains(double v) const {
 std::string Range::describe() const {
   const bool has_lo = std::isfinite(lo), has_hi = std::isfinite(hi);
   if (has_lo && has_hi)
-    return std::string("a number in ") + (lo_open ? "(" : "[") + format_number(lo) + ", " +
-           format_number(hi) + (hi_open ? ")" : "]");
+    return std::string("a number in ") + (lo_open ? "(" : "[") + format_number(lo) + ", " + format_number(hi) +
+           (hi_open ? ")" : "]");
   if (has_lo) return std::string("a number ") + (lo_open ? "> " : ">= ") + format_number(lo);
   if (has_hi) return std::string("a number ") + (hi_open ? "< " : "<= ") + format_number(hi);
   return "a finite number";
@@ -99,9 +99,12 @@ long KeyReader::integer(const std::string& key, long def, long lo, long hi, cons
 bool KeyReader::boolean(const std::string& key, bool def, const std::string& meaning) {
   bool v = def;
   if (const ConfigEntry* e = source_.take(key)) {
-    if (e->value == "true") v = true;
-    else if (e->value == "false") v = false;
-    else fail(key, *e, "true or false");
+    if (e->value == "true")
+      v = true;
+    else if (e->value == "false")
+      v = false;
+    else
+      fail(key, *e, "true or false");
   }
   record({key, "-", def ? "true" : "false", "true | false", meaning}, v ? "true" : "false");
   return v;

@@ -41,13 +41,11 @@ class KeyReader {
  public:
   explicit KeyReader(ConfigSource& source) : source_(source) {}
 
-  double number(const std::string& key, double def, const std::string& unit, Range range,
-                const std::string& meaning);
+  double number(const std::string& key, double def, const std::string& unit, Range range, const std::string& meaning);
   // A number that may be left unset (the default text says what happens then).
   std::optional<double> optional_number(const std::string& key, const std::string& unit, Range range,
                                         const std::string& default_text, const std::string& meaning);
-  long integer(const std::string& key, long def, long lo, long hi, const std::string& unit,
-               const std::string& meaning);
+  long integer(const std::string& key, long def, long lo, long hi, const std::string& unit, const std::string& meaning);
   bool boolean(const std::string& key, bool def, const std::string& meaning);
 
   // One of a fixed set of words, mapped to an enum; no magic integers.
@@ -56,8 +54,7 @@ class KeyReader {
            const std::string& meaning);
 
   // Throws for a value that is fine alone but contradicts another key.
-  [[noreturn]] void inconsistent(const std::string& key, const std::string& other,
-                                 const std::string& expected) const;
+  [[noreturn]] void inconsistent(const std::string& key, const std::string& other, const std::string& expected) const;
   // Throws for any key that no read asked for (a typo or an unknown key).
   void reject_unknown_keys() const;
 
@@ -87,7 +84,11 @@ E KeyReader::choice(const std::string& key, E def, const std::vector<std::pair<s
   if (const ConfigEntry* e = source_.take(key)) {
     bool found = false;
     for (const auto& [w, v] : words)
-      if (w == e->value) { value = v; word = w; found = true; }
+      if (w == e->value) {
+        value = v;
+        word = w;
+        found = true;
+      }
     if (!found) fail(key, *e, "one of: " + allowed);
   }
   record({key, "-", def_word, allowed, meaning}, word);

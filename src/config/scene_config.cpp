@@ -25,14 +25,14 @@ double SceneConfig::alpha() const {
 namespace {
 
 void read_geometry(KeyReader& r, SceneConfig& c) {
-  c.geometry.kind = r.choice("scene.geometry", Geometry::Capsule,
-                             {{"capsule", Geometry::Capsule}, {"fluid_box", Geometry::FluidBox}},
-                             "capsule: the paper's liquid-filled shell; fluid_box: a cube of SPH fluid between the "
-                             "plates, no shell (the benchmark of the fluid alone).");
+  c.geometry.kind =
+      r.choice("scene.geometry", Geometry::Capsule, {{"capsule", Geometry::Capsule}, {"fluid_box", Geometry::FluidBox}},
+               "capsule: the paper's liquid-filled shell; fluid_box: a cube of SPH fluid between the "
+               "plates, no shell (the benchmark of the fluid alone).");
   c.geometry.box_side = r.number("fluid_box.side", 20e-6, "m", Range::positive(),
                                  "Edge of the fluid cube (scene.geometry = fluid_box); (side / dL + 1)^3 particles.");
-  c.capsule.outer_diameter = r.number("capsule.outer_diameter", 31e-6, "m", Range::positive(),
-                                      "Outer diameter of the shell (paper: 31 um).");
+  c.capsule.outer_diameter =
+      r.number("capsule.outer_diameter", 31e-6, "m", Range::positive(), "Outer diameter of the shell (paper: 31 um).");
   c.capsule.inner_diameter = r.number("capsule.inner_diameter", 26e-6, "m", Range::positive(),
                                       "Inner diameter of the shell = diameter of the liquid core (paper: 26 um).");
   c.lattice.spacing = r.number("lattice.spacing", 1.07e-6, "m", Range::positive(),
@@ -42,8 +42,9 @@ void read_geometry(KeyReader& r, SceneConfig& c) {
 
 void read_fluid(KeyReader& r, SceneConfig& c) {
   auto& f = c.fluid;
-  f.enabled = r.boolean("fluid.enabled", true, "Fill the core with SPH fluid; false gives the empty shell "
-                                               "(no SPH work at all).");
+  f.enabled = r.boolean("fluid.enabled", true,
+                        "Fill the core with SPH fluid; false gives the empty shell "
+                        "(no SPH work at all).");
   f.rest_density = r.number("fluid.rest_density", 900.0, "kg/m^3", Range::positive(), "Reference density rho0.");
   f.sound_speed = r.number("fluid.sound_speed", 1.1, "m/s", Range::positive(),
                            "Reference speed of sound c0 of the Tait EOS (B = c0^2 rho0 / 7).");
@@ -54,10 +55,10 @@ void read_fluid(KeyReader& r, SceneConfig& c) {
   f.viscosity_b = r.number("fluid.viscosity_b", 0.01, "1", Range::positive(), "b of Eq. 4 (singularity guard).");
   f.alpha = r.optional_number("fluid.alpha", "1", Range::non_negative(), "8 nu / (h c0) (Eq. 5)",
                               "Artificial viscosity alpha of Eq. 4.");
-  f.particle_mass = r.optional_number("fluid.particle_mass", "kg", Range::positive(),
-                                      "the mass that gives rho0 in the bulk lattice",
-                                      "Mass of an SPH particle. A larger mass (the paper's Table 1 gives "
-                                      "2.7e-15 kg) starts the core compressed (DEVIATIONS.md D2).");
+  f.particle_mass =
+      r.optional_number("fluid.particle_mass", "kg", Range::positive(), "the mass that gives rho0 in the bulk lattice",
+                        "Mass of an SPH particle. A larger mass (the paper's Table 1 gives "
+                        "2.7e-15 kg) starts the core compressed (DEVIATIONS.md D2).");
   f.density_kernel = r.choice<DensityKernel>(
       "fluid.density_kernel", DensityKernel::Lucy, {{"lucy", DensityKernel::Lucy}, {"quadric", DensityKernel::Quadric}},
       "Kernel of the density sum: Lucy, as the forces, or the quadric kernel of LAMMPS's sph/rhosum "
@@ -66,11 +67,10 @@ void read_fluid(KeyReader& r, SceneConfig& c) {
 
 void read_shell(KeyReader& r, SceneConfig& c) {
   auto& s = c.shell;
-  s.layers = static_cast<int>(r.integer("shell.layers", 3, 1, 100, "1",
-                                        "Number of shell layers n used in Eq. 13."));
-  s.spring_constant = r.optional_number("shell.spring_constant", "N/m", Range::positive(),
-                                        "4.67 unless youngs_modulus is set",
-                                        "Spring constant kb of U = kb (r - r0)^2 (force 2 kb (r - r0)).");
+  s.layers = static_cast<int>(r.integer("shell.layers", 3, 1, 100, "1", "Number of shell layers n used in Eq. 13."));
+  s.spring_constant =
+      r.optional_number("shell.spring_constant", "N/m", Range::positive(), "4.67 unless youngs_modulus is set",
+                        "Spring constant kb of U = kb (r - r0)^2 (force 2 kb (r - r0)).");
   s.youngs_modulus = r.optional_number("shell.youngs_modulus", "Pa", Range::positive(), "unset",
                                        "Young's modulus E; kb = 6 E t0 / (3 n sqrt 3) (Eq. 13).");
   s.break_ratio = r.number("shell.break_ratio", 1.2, "1", Range::above(1.0),
@@ -97,11 +97,11 @@ void read_repulsion(KeyReader& r, SceneConfig& c) {
                             "force (energy E + (r - sigma) F(sigma)), so that force and energy are continuous at "
                             "sigma; false: Eq. 12 as printed, whose force jumps by eps (a - b) / sigma there "
                             "(DEVIATIONS.md D6).");
-  c.coupling.virtual_particles = r.boolean(
-      "coupling.virtual_particles", true,
-      "Shell and plate particles within h of a fluid particle act as virtual fluid particles: they count in "
-      "its density and take the pressure force P_i/rho_i^2 (energy-consistent, DEVIATIONS.md D8); false: "
-      "the fluid meets the solid through Eq. 12 alone, as a LAMMPS export runs it.");
+  c.coupling.virtual_particles =
+      r.boolean("coupling.virtual_particles", true,
+                "Shell and plate particles within h of a fluid particle act as virtual fluid particles: they count in "
+                "its density and take the pressure force P_i/rho_i^2 (energy-consistent, DEVIATIONS.md D8); false: "
+                "the fluid meets the solid through Eq. 12 alone, as a LAMMPS export runs it.");
   c.coupling.no_slip = r.boolean("coupling.no_slip", true,
                                  "The virtual particles also carry the artificial viscosity with the solid's "
                                  "velocity (no slip); false: free slip. No effect without virtual particles.");
@@ -129,8 +129,8 @@ void read_plates(KeyReader& r, SceneConfig& c) {
   p.layers = static_cast<int>(r.integer("plates.layers", 1, 1, 10, "1", "Particle layers per plate."));
   p.clearance = r.number("plates.clearance", 0.0, "m", Range::non_negative(),
                          "Initial gap between the upper plate and contact with the shell.");
-  c.settle.gravity = r.number("settle.gravity", 0.0, "m/s^2", Range::non_negative(),
-                              "Gravity along -z (settling and compression).");
+  c.settle.gravity =
+      r.number("settle.gravity", 0.0, "m/s^2", Range::non_negative(), "Gravity along -z (settling and compression).");
   c.settle.duration = r.number("settle.duration", 0.0, "s", Range::non_negative(),
                                "Settling time before the upper plate starts to move.");
 }
@@ -198,7 +198,8 @@ void check_consistency(const KeyReader& r, const SceneConfig& c) {
                    "a plate that reaches the capsule within the run: settle.duration + clearance / plates.speed "
                    "< run.max_time");
   if (c.run.domain_factor * c.body_extent() < c.plates.width && c.plates.model == PlateModel::Particles)
-    r.inconsistent("run.domain_factor", "plates.width", "a domain (domain_factor x outer diameter) wider than the plates");
+    r.inconsistent("run.domain_factor", "plates.width",
+                   "a domain (domain_factor x outer diameter) wider than the plates");
 }
 
 SceneConfig read_all(KeyReader& r, const std::string& name) {
@@ -255,8 +256,8 @@ SceneConfig load_scene_config(ConfigSource& source) {
   r.reject_unknown_keys();
   check_consistency(r, c);
   if (c.shell.youngs_modulus)
-    c.shell.spring_constant = spring_constant_from_modulus(*c.shell.youngs_modulus, c.capsule.thickness(),
-                                                           c.shell.layers);
+    c.shell.spring_constant =
+        spring_constant_from_modulus(*c.shell.youngs_modulus, c.capsule.thickness(), c.shell.layers);
   c.resolved_ini = r.resolved_ini();
   return c;
 }

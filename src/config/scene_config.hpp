@@ -12,8 +12,8 @@
 namespace capsim {
 
 struct CapsuleParams {
-  double outer_diameter = 31e-6;  // m
-  double inner_diameter = 26e-6;  // m
+  double outer_diameter = 31e-6;                                                // m
+  double inner_diameter = 26e-6;                                                // m
   double thickness() const { return 0.5 * (outer_diameter - inner_diameter); }  // m
 };
 
@@ -35,25 +35,25 @@ enum class DensityKernel { Lucy, Quadric };
 
 struct FluidParams {
   bool enabled = true;
-  double rest_density = 900.0;       // kg/m^3, rho0
-  double sound_speed = 1.1;          // m/s, c0
-  double dynamic_viscosity = 1e-3;   // Pa s, mu (kinematic nu = mu / rho0)
-  double support_ratio = 1.1;        // h / dL, h = Lucy kernel support radius
-  double viscosity_b = 0.01;         // -, b of Eq. 4
-  std::optional<double> alpha;       // -, artificial viscosity; default 8 nu / (h c0) (Eq. 5)
-  std::optional<double> particle_mass;  // kg; default: the mass that gives rho0 in the bulk lattice
+  double rest_density = 900.0;                         // kg/m^3, rho0
+  double sound_speed = 1.1;                            // m/s, c0
+  double dynamic_viscosity = 1e-3;                     // Pa s, mu (kinematic nu = mu / rho0)
+  double support_ratio = 1.1;                          // h / dL, h = Lucy kernel support radius
+  double viscosity_b = 0.01;                           // -, b of Eq. 4
+  std::optional<double> alpha;                         // -, artificial viscosity; default 8 nu / (h c0) (Eq. 5)
+  std::optional<double> particle_mass;                 // kg; default: the mass that gives rho0 in the bulk lattice
   DensityKernel density_kernel = DensityKernel::Lucy;  // kernel of the density sum (forces: Lucy)
 };
 
 struct ShellParams {
-  int layers = 3;                          // -, n of Eq. 13
-  std::optional<double> spring_constant;   // N/m, kb of Eq. 8 (U = kb (r - r0)^2)
-  std::optional<double> youngs_modulus;    // Pa, E; kb from Eq. 13 when given
-  double break_ratio = 1.2;                // -, a bond breaks when r > break_ratio * r0
-  double particle_mass = 2.7e-15;          // kg
-  bool next_nearest_bonds = true;          // -, bond sqrt(2) dL neighbours too
-  double damping_ratio = 0.0;              // -, bond dashpot as a fraction of critical (not in the paper)
-  double kb() const;                       // N/m, resolved spring constant
+  int layers = 3;                         // -, n of Eq. 13
+  std::optional<double> spring_constant;  // N/m, kb of Eq. 8 (U = kb (r - r0)^2)
+  std::optional<double> youngs_modulus;   // Pa, E; kb from Eq. 13 when given
+  double break_ratio = 1.2;               // -, a bond breaks when r > break_ratio * r0
+  double particle_mass = 2.7e-15;         // kg
+  bool next_nearest_bonds = true;         // -, bond sqrt(2) dL neighbours too
+  double damping_ratio = 0.0;             // -, bond dashpot as a fraction of critical (not in the paper)
+  double kb() const;                      // N/m, resolved spring constant
 };
 
 struct RepulsionParams {
@@ -75,14 +75,14 @@ enum class PlateDrive { Displacement, Force };
 struct PlateParams {
   PlateModel model = PlateModel::Particles;
   PlateDrive drive = PlateDrive::Displacement;
-  double speed = 0.1;          // m/s, upper plate speed (displacement drive)
-  double mass = 1e-12;         // kg, upper plate mass (force drive)
-  double force_rate = 10.0;    // N/s, applied force ramp dF/dt (force drive)
+  double speed = 0.1;               // m/s, upper plate speed (displacement drive)
+  double mass = 1e-12;              // kg, upper plate mass (force drive)
+  double force_rate = 10.0;         // N/s, applied force ramp dF/dt (force drive)
   std::optional<double> max_force;  // N, the ramp holds at this force (force drive); unset: no cap
-  double damping_time = 0.0;  // s, velocity relaxation time of the force-driven plate (0: none)
-  double width = 50e-6;        // m, side of the square particle plates
-  int layers = 1;              // -, particle layers per plate
-  double clearance = 0.0;      // m, initial gap between upper plate and contact distance
+  double damping_time = 0.0;        // s, velocity relaxation time of the force-driven plate (0: none)
+  double width = 50e-6;             // m, side of the square particle plates
+  int layers = 1;                   // -, particle layers per plate
+  double clearance = 0.0;           // m, initial gap between upper plate and contact distance
 };
 
 struct SettleParams {
@@ -94,12 +94,12 @@ enum class TimestepMode { Fixed, Adaptive };
 
 struct IntegratorParams {
   TimestepMode mode = TimestepMode::Adaptive;
-  double dt = 1e-10;        // s, fixed step
-  double safety = 0.5;      // -, fraction of the tightest stability limit (adaptive)
-  double dt_max = 1e-8;     // s, upper bound of the adaptive step
-  double dt_min = 1e-14;    // s, a step limit below this is reported as a blow-up
-  double skin_ratio = 0.3;  // skin / dL of the Verlet lists
-  double max_speed = 100.0; // m/s, any particle faster than this stops the run (blow-up guard)
+  double dt = 1e-10;             // s, fixed step
+  double safety = 0.5;           // -, fraction of the tightest stability limit (adaptive)
+  double dt_max = 1e-8;          // s, upper bound of the adaptive step
+  double dt_min = 1e-14;         // s, a step limit below this is reported as a blow-up
+  double skin_ratio = 0.3;       // skin / dL of the Verlet lists
+  double max_speed = 100.0;      // m/s, any particle faster than this stops the run (blow-up guard)
   double max_step_travel = 0.5;  // -, ratio to lattice.spacing: a particle moving more in one step stops the run
 };
 
@@ -111,8 +111,8 @@ struct RunParams {
 };
 
 struct OutputParams {
-  double frame_interval = 2e-5;       // s, simulated time between particle frames
-  double observable_interval = 1e-6;  // s, simulated time between observable rows
+  double frame_interval = 2e-5;               // s, simulated time between particle frames
+  double observable_interval = 1e-6;          // s, simulated time between observable rows
   std::optional<double> checkpoint_interval;  // s, between checkpoints; unset: frame_interval; 0: none
   double checkpoint_every() const { return checkpoint_interval ? *checkpoint_interval : frame_interval; }  // s
 };
@@ -133,10 +133,10 @@ struct SceneConfig {
   OutputParams output;
   std::string resolved_ini;  // every key with its resolved value
 
-  double support_radius() const { return fluid.support_ratio * lattice.spacing; }  // m, h
-  double sigma() const { return repulsion.sigma_ratio * lattice.spacing; }          // m
+  double support_radius() const { return fluid.support_ratio * lattice.spacing; }              // m, h
+  double sigma() const { return repulsion.sigma_ratio * lattice.spacing; }                     // m
   double kinematic_viscosity() const { return fluid.dynamic_viscosity / fluid.rest_density; }  // m^2/s
-  double alpha() const;  // -, Eq. 5 unless set
+  double alpha() const;                                                                        // -, Eq. 5 unless set
   // m, height of the body between the plates: the capsule's outer diameter or the box side.
   double body_extent() const {
     return geometry.kind == Geometry::FluidBox ? geometry.box_side : capsule.outer_diameter;

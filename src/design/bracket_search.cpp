@@ -20,12 +20,18 @@ constexpr double kSamePoint = 1e-6;
 
 const char* status_name(SearchStatus s) {
   switch (s) {
-    case SearchStatus::Running: return "running";
-    case SearchStatus::Converged: return "converged";
-    case SearchStatus::Unreachable: return "unreachable";
-    case SearchStatus::MaxRuns: return "max_runs";
-    case SearchStatus::Stalled: return "stalled";
-    case SearchStatus::NoData: return "no_data";
+    case SearchStatus::Running:
+      return "running";
+    case SearchStatus::Converged:
+      return "converged";
+    case SearchStatus::Unreachable:
+      return "unreachable";
+    case SearchStatus::MaxRuns:
+      return "max_runs";
+    case SearchStatus::Stalled:
+      return "stalled";
+    case SearchStatus::NoData:
+      return "no_data";
   }
   return "?";
 }
@@ -66,7 +72,8 @@ bool BracketSearch::converged() const {
 
 std::vector<Probe> BracketSearch::next_round() {
   switch (phase_) {
-    case Phase::Done: return {};
+    case Phase::Done:
+      return {};
     case Phase::Start:
       phase_ = Phase::Bracketing;
       return budgeted(initial_probes());
@@ -213,9 +220,8 @@ std::vector<Probe> BracketSearch::refine_probes() const {
   for (auto& [x, why] : raw) {
     const double inside = std::clamp(x, xa + kInteriorMargin * w, xb - kInteriorMargin * w);
     const double spot = free_spot(inside);
-    const bool duplicate = std::any_of(probes.begin(), probes.end(), [&](const Probe& p) {
-      return std::abs(p.x[0] - spot) <= kSamePoint * w;
-    });
+    const bool duplicate = std::any_of(probes.begin(), probes.end(),
+                                       [&](const Probe& p) { return std::abs(p.x[0] - spot) <= kSamePoint * w; });
     if (!duplicate) probes.push_back({{spot}, spot == x ? why : why + " (moved inside)"});
   }
   return probes;

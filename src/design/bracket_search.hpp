@@ -20,14 +20,14 @@
 namespace capsim::design {
 
 struct BracketSettings {
-  double lo = 0, hi = 1;        // search coordinate bounds, lo < hi
-  bool expandable = false;      // default bounds: may grow when the target is outside
-  int max_expansions = 3;       // each doubles the width of the range on one side
-  double target = 1;            // > 0
-  double tolerance = 0.02;      // relative, on the response
-  int probes_per_round = 1;     // >= 1
-  int max_evaluations = 16;     // >= 2
-  double min_width = 1e-9;      // a bracket narrower than this (coordinate units) has stalled
+  double lo = 0, hi = 1;     // search coordinate bounds, lo < hi
+  bool expandable = false;   // default bounds: may grow when the target is outside
+  int max_expansions = 3;    // each doubles the width of the range on one side
+  double target = 1;         // > 0
+  double tolerance = 0.02;   // relative, on the response
+  int probes_per_round = 1;  // >= 1
+  int max_evaluations = 16;  // >= 2
+  double min_width = 1e-9;   // a bracket narrower than this (coordinate units) has stalled
 };
 
 class BracketSearch : public Search {
@@ -63,9 +63,9 @@ class BracketSearch : public Search {
   SearchStatus status_ = SearchStatus::Running;
   double lo_, hi_;
   int expansions_ = 0;
-  int a_ = -1, b_ = -1;       // bracket ends (sample indices), x[a_] < x[b_]
-  double fa_ = 0, fb_ = 0;    // their residuals as used by the interpolation (Illinois-scaled)
-  int last_kept_ = 0;         // end kept by the last update: -1 lower, +1 upper, 0 neither
+  int a_ = -1, b_ = -1;     // bracket ends (sample indices), x[a_] < x[b_]
+  double fa_ = 0, fb_ = 0;  // their residuals as used by the interpolation (Illinois-scaled)
+  int last_kept_ = 0;       // end kept by the last update: -1 lower, +1 upper, 0 neither
   int unreachable_side_ = 0;
 };
 

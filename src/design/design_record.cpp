@@ -20,9 +20,12 @@ json optional_key(const RunRecord& r, const char* key) {
 
 const char* kind_name(Outcome::Kind k) {
   switch (k) {
-    case Outcome::Kind::Value: return "value";
-    case Outcome::Kind::AtLeast: return "at_least";
-    case Outcome::Kind::None: return "none";
+    case Outcome::Kind::Value:
+      return "value";
+    case Outcome::Kind::AtLeast:
+      return "at_least";
+    case Outcome::Kind::None:
+      return "none";
   }
   return "?";
 }
@@ -68,7 +71,8 @@ json run_json(const DesignSetup& setup, const RunRecord& r) {
   json params = json::object();
   for (std::size_t k = 0; k < setup.free.size(); ++k) params[setup.free[k].name] = r.values[k];
   j["parameters"] = params;
-  j["shell"] = {{"youngs_modulus_Pa", r.youngs_modulus}, {"spring_constant_N_per_m", r.spring_constant},
+  j["shell"] = {{"youngs_modulus_Pa", r.youngs_modulus},
+                {"spring_constant_N_per_m", r.spring_constant},
                 {"break_ratio", r.break_ratio}};
   j["state"] = r.state();
   j["status"] = r.response.status;
@@ -77,8 +81,12 @@ json run_json(const DesignSetup& setup, const RunRecord& r) {
   j["wall_seconds"] = r.wall_seconds();  // all attempts
   json attempts = json::array();
   for (const Attempt& a : r.attempts)
-    attempts.push_back({{"how", a.how}, {"exit_code", a.exit.exit_code}, {"signal", a.exit.signal},
-                        {"error", a.exit.error}, {"lost", a.lost}, {"wall_seconds", a.exit.wall_seconds},
+    attempts.push_back({{"how", a.how},
+                        {"exit_code", a.exit.exit_code},
+                        {"signal", a.exit.signal},
+                        {"error", a.exit.error},
+                        {"lost", a.lost},
+                        {"wall_seconds", a.exit.wall_seconds},
                         {"log", a.log}});
   j["attempts"] = attempts;
   j["ruptured"] = r.response.ruptured;
@@ -117,14 +125,17 @@ json result_json(const DesignSetup& setup, const std::vector<RunRecord>& runs, c
       errors[setup.targets[t].key] = number_or_null(relative_error(o, setup.targets[t].value));
     }
     j["parameters"] = params;
-    j["shell"] = {{"youngs_modulus_Pa", b.youngs_modulus}, {"spring_constant_N_per_m", b.spring_constant},
+    j["shell"] = {{"youngs_modulus_Pa", b.youngs_modulus},
+                  {"spring_constant_N_per_m", b.spring_constant},
                   {"break_ratio", b.break_ratio}};
     j["achieved"] = achieved;
     j["relative_error"] = errors;
     j["run_dir"] = b.dir;
   }
   json noise = json::object(), scatter = json::object(), rows = json::object();
-  const auto at = [](const std::vector<double>& v, std::size_t t) { return t < v.size() ? number_or_null(v[t]) : json(nullptr); };
+  const auto at = [](const std::vector<double>& v, std::size_t t) {
+    return t < v.size() ? number_or_null(v[t]) : json(nullptr);
+  };
   for (std::size_t t = 0; t < setup.targets.size(); ++t) {
     noise[setup.targets[t].key] = at(res.noise, t);
     scatter[setup.targets[t].key] = at(res.scatter, t);
@@ -136,7 +147,8 @@ json result_json(const DesignSetup& setup, const std::vector<RunRecord>& runs, c
   json sens = json::array();
   for (std::size_t i = 0; i < res.sensitivity.size(); ++i)
     for (std::size_t k = 0; k < res.sensitivity[i].size(); ++k)
-      sens.push_back({{"response", setup.targets[i].key}, {"coordinate", coordinate_name(setup.free[k])},
+      sens.push_back({{"response", setup.targets[i].key},
+                      {"coordinate", coordinate_name(setup.free[k])},
                       {"d_log_response", res.sensitivity[i][k]}});
   j["sensitivity"] = sens;
   json unc = json::object();
@@ -149,8 +161,11 @@ json result_json(const DesignSetup& setup, const std::vector<RunRecord>& runs, c
     json v = json::array();
     for (const Violation& x : m.violations)
       v.push_back({{"lower_run", x.lower_run}, {"upper_run", x.upper_run}, {"drop", x.drop}});
-    mono.push_back({{"response", setup.targets[t].key}, {"runs_checked", m.points}, {"holds", m.holds()},
-                    {"expected_direction", m.expected_direction}, {"observed_direction", m.observed_direction},
+    mono.push_back({{"response", setup.targets[t].key},
+                    {"runs_checked", m.points},
+                    {"holds", m.holds()},
+                    {"expected_direction", m.expected_direction},
+                    {"observed_direction", m.observed_direction},
                     {"violations", v}});
   }
   j["monotonicity"] = mono;
@@ -186,7 +201,11 @@ json design_json(const DesignSetup& setup, const std::vector<RunRecord>& runs, c
   j["targets"] = targets;
   json free = json::array();
   for (const FreeParameter& p : setup.free)
-    free.push_back({{"name", p.name}, {"unit", p.unit}, {"lo", p.lo}, {"hi", p.hi}, {"bounds_given", p.bounds_given},
+    free.push_back({{"name", p.name},
+                    {"unit", p.unit},
+                    {"lo", p.lo},
+                    {"hi", p.hi},
+                    {"bounds_given", p.bounds_given},
                     {"search_coordinate", coordinate_name(p)}});
   j["free"] = free;
   j["tolerance_relative"] = setup.tolerance;
@@ -240,9 +259,9 @@ std::string design_table(const DesignSetup& setup, const std::vector<RunRecord>&
     };
     out << fmt("%-4.0f", double(r.index)) << fmt(" %-5.0f", double(r.round)) << " "
         << fmt("%-12s", r.purpose.substr(0, 12).c_str()) << fmt(" %11.5g", r.youngs_modulus)
-        << fmt(" %10.5g", r.spring_constant) << fmt(" %8.5g", r.break_ratio) << num("breaking_force_N", " %12.5g", "            -")
-        << num("rupture_force_N", " %12.5g", "            -") << num("rupture_displacement", " %7.4f", "       -")
-        << fmt(" %7.1f", r.wall_seconds());
+        << fmt(" %10.5g", r.spring_constant) << fmt(" %8.5g", r.break_ratio)
+        << num("breaking_force_N", " %12.5g", "            -") << num("rupture_force_N", " %12.5g", "            -")
+        << num("rupture_displacement", " %7.4f", "       -") << fmt(" %7.1f", r.wall_seconds());
     for (std::size_t t = 0; t < setup.targets.size(); ++t) {
       const double e = relative_error(r.outcomes[t], setup.targets[t].value);
       out << (std::isfinite(e) ? fmt(" %+8.2f%%", 100 * e) : fmt(" %9s", "-"));
@@ -271,7 +290,8 @@ std::string result_text(const DesignSetup& setup, const std::vector<RunRecord>& 
     out << "  " << tg.key << ": target " << fmt("%.6g", tg.value) << " " << tg.unit << ", achieved "
         << (o.is_value() ? fmt("%.6g", o.value) : std::string("-")) << ", error "
         << (o.is_value() ? fmt("%+.2f %%", 100 * relative_error(o, tg.value)) : std::string("-"));
-    if (t < res.noise.size() && std::isfinite(res.noise[t])) out << fmt(", run-to-run noise %.2g %%", 100 * res.noise[t]);
+    if (t < res.noise.size() && std::isfinite(res.noise[t]))
+      out << fmt(", run-to-run noise %.2g %%", 100 * res.noise[t]);
     if (t < res.scatter.size() && std::isfinite(res.scatter[t]))
       out << fmt(", scatter about the fit %.2g %%", 100 * res.scatter[t]);
     if (t < res.row_resolution.size() && std::isfinite(res.row_resolution[t]))
@@ -289,8 +309,8 @@ std::string result_text(const DesignSetup& setup, const std::vector<RunRecord>& 
                                      : " (errors plus noise through the inverse Jacobian)\n");
   for (std::size_t t = 0; t < res.monotonicity.size(); ++t) {
     const MonotonicityCheck& m = res.monotonicity[t];
-    out << "  monotonicity of " << setup.targets[t].key << " over " << m.points << " runs: "
-        << (m.holds() ? "holds" : "VIOLATED");
+    out << "  monotonicity of " << setup.targets[t].key << " over " << m.points
+        << " runs: " << (m.holds() ? "holds" : "VIOLATED");
     if (m.observed_direction * m.expected_direction < 0) out << " (it falls as the parameter rises)";
     for (const Violation& v : m.violations)
       out << fmt(" [run %.0f", double(v.lower_run)) << fmt(" > run %.0f", double(v.upper_run))

@@ -50,17 +50,17 @@ struct RunRecord {
   int index = 0;  // 1-based; the run directory is run-NNN
   int round = 0;
   std::string purpose;
-  Point x;                      // search coordinates
-  std::vector<double> values;   // the free parameters, natural units
-  double youngs_modulus = 0;    // Pa, the run's shell (E by Eq. 13 when the scene gives kb)
-  double spring_constant = 0;   // N/m
-  double break_ratio = 0;       // 1
+  Point x;                     // search coordinates
+  std::vector<double> values;  // the free parameters, natural units
+  double youngs_modulus = 0;   // Pa, the run's shell (E by Eq. 13 when the scene gives kb)
+  double spring_constant = 0;  // N/m
+  double break_ratio = 0;      // 1
   std::string dir;
   std::vector<std::string> argv;
   CommandExit exit;               // the last attempt's
   std::vector<Attempt> attempts;  // every start, in order (one unless a child was lost)
   RunResponse response;
-  std::vector<Outcome> outcomes;  // one per target
+  std::vector<Outcome> outcomes;                     // one per target
   nlohmann::json report = nlohmann::json::object();  // --report keys from summary.json
 
   // "ok", "no rupture", or "failed: why".
@@ -72,14 +72,14 @@ struct RunRecord {
 struct DesignResult {
   std::string status = "running";  // a SearchStatus name, or "interrupted"
   std::string message;
-  int best = -1;                          // index into the run list
-  std::vector<double> noise;              // per target, relative; NaN if not measured
-  std::vector<double> scatter;            // per target, relative: largest run residual about the power-law fit (1-D)
-  std::vector<double> row_resolution;     // per target, relative, at the best run
+  int best = -1;                       // index into the run list
+  std::vector<double> noise;           // per target, relative; NaN if not measured
+  std::vector<double> scatter;         // per target, relative: largest run residual about the power-law fit (1-D)
+  std::vector<double> row_resolution;  // per target, relative, at the best run
   // d log(target_i) / d coordinate_j: 1-D the power-law fit over the search runs, 2-D the search's Jacobian.
   std::vector<std::vector<double>> sensitivity;
-  std::vector<double> parameter_uncertainty;     // per parameter, in its search coordinate (1-D only)
-  std::vector<MonotonicityCheck> monotonicity;   // per target (1-D only)
+  std::vector<double> parameter_uncertainty;    // per parameter, in its search coordinate (1-D only)
+  std::vector<MonotonicityCheck> monotonicity;  // per target (1-D only)
   std::vector<std::string> warnings;
 };
 

@@ -94,8 +94,10 @@ double scene_value(const FreeParameter& p, const SceneConfig& scene) {
   switch (p.kind) {
     case ParameterKind::YoungsModulus:
       return scene.shell.youngs_modulus ? *scene.shell.youngs_modulus : modulus_of(scene.shell.kb(), scene);
-    case ParameterKind::SpringConstant: return scene.shell.kb();
-    case ParameterKind::BreakRatio: return scene.shell.break_ratio;
+    case ParameterKind::SpringConstant:
+      return scene.shell.kb();
+    case ParameterKind::BreakRatio:
+      return scene.shell.break_ratio;
   }
   return 0;
 }
@@ -138,7 +140,8 @@ std::vector<std::string> keys_written(const FreeParameter& p) {
 std::vector<std::string> overrides_for(const FreeParameter& p, double value, const SceneConfig& scene) {
   const bool scene_uses_modulus = scene.shell.youngs_modulus.has_value();
   switch (p.kind) {
-    case ParameterKind::BreakRatio: return {"shell.break_ratio=" + number_text(value)};
+    case ParameterKind::BreakRatio:
+      return {"shell.break_ratio=" + number_text(value)};
     case ParameterKind::YoungsModulus:
       if (scene_uses_modulus) return {"shell.youngs_modulus=" + number_text(value)};
       return {"shell.spring_constant=" +

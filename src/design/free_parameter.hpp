@@ -24,8 +24,8 @@ struct FreeParameter {
   ParameterKind kind;
   std::string name;  // as on the command line: E, kb, r_max
   std::string unit;
-  double lo = 0, hi = 0;       // natural units
-  bool bounds_given = false;   // false: defaults around the scene value, which the search may widen
+  double lo = 0, hi = 0;      // natural units
+  bool bounds_given = false;  // false: defaults around the scene value, which the search may widen
 
   double to_search(double value) const;
   double from_search(double x) const;

@@ -68,9 +68,7 @@ Eigen::Vector2d NewtonSearch::fd_step(const Eigen::Vector2d& x, int j) const {
 }
 
 std::vector<Probe> NewtonSearch::around(const Eigen::Vector2d& x, const std::string& purpose) const {
-  return {{to_point(x), purpose},
-          {to_point(x + fd_step(x, 0)), "jacobian"},
-          {to_point(x + fd_step(x, 1)), "jacobian"}};
+  return {{to_point(x), purpose}, {to_point(x + fd_step(x, 0)), "jacobian"}, {to_point(x + fd_step(x, 1)), "jacobian"}};
 }
 
 // Jacobian columns from the round's finite-difference probes; false if one has no value.
@@ -127,8 +125,8 @@ std::vector<Probe> NewtonSearch::step_probes() {
     return finish(SearchStatus::Unreachable);  // the step points out of the box
   }
   round_start_ = int(samples_.size());
-  std::vector<Probe> probes = s_.probes_per_round >= 3 ? around(next, "newton")
-                                                       : std::vector<Probe>{{to_point(next), "newton"}};
+  std::vector<Probe> probes =
+      s_.probes_per_round >= 3 ? around(next, "newton") : std::vector<Probe>{{to_point(next), "newton"}};
   return budgeted(probes);
 }
 

@@ -19,8 +19,8 @@ struct NewtonSettings {
   double tolerance = 0.02;             // relative, on each response
   double fd_fraction = 0.05;           // finite-difference step / box width
   int probes_per_round = 1;
-  int max_evaluations = 24;            // >= 3
-  double min_radius_fraction = 1e-4;   // trust radius / box width below which the search has stalled
+  int max_evaluations = 24;           // >= 3
+  double min_radius_fraction = 1e-4;  // trust radius / box width below which the search has stalled
 };
 
 class NewtonSearch : public Search {
@@ -52,11 +52,11 @@ class NewtonSearch : public Search {
   std::vector<Sample> samples_;
   Phase phase_ = Phase::Start;
   SearchStatus status_ = SearchStatus::Running;
-  int centre_ = -1;        // accepted point (sample index)
-  int round_start_ = 0;    // first sample of the round just evaluated
+  int centre_ = -1;      // accepted point (sample index)
+  int round_start_ = 0;  // first sample of the round just evaluated
   Eigen::Matrix2d jac_ = Eigen::Matrix2d::Zero();
   bool has_jac_ = false;
-  double radius_;          // trust radius, in units of the box width (max norm)
+  double radius_;  // trust radius, in units of the box width (max norm)
   Eigen::Vector2d last_step_ = Eigen::Vector2d::Zero();
   int unreachable_side_ = 0;
 };

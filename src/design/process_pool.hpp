@@ -21,7 +21,7 @@ struct CommandExit {
   int exit_code = -1;  // -1 when killed by a signal or never started
   int signal = 0;      // the signal that ended it, 0 if none
   double wall_seconds = 0;
-  std::string error;   // why it could not be started, empty otherwise
+  std::string error;  // why it could not be started, empty otherwise
 };
 
 // Runs every command and returns their exits in the given order. When

@@ -15,7 +15,7 @@ struct ForceAccumulator {
   ThreadBuffers<double> stiffness;  // N/m, sum of pair stiffnesses per particle (adaptive dt)
   bool track_stiffness = false;
   bool track_energy = false;
-  double potential_energy = 0;      // J, summed by terms when track_energy
+  double potential_energy = 0;  // J, summed by terms when track_energy
 
   // Binds the destinations: p.force (N) and `stiff` (N/m), one entry per particle.
   void bind(int threads, ParticleSystem& p, std::vector<double>& stiff) {

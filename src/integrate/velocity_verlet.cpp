@@ -50,8 +50,7 @@ void plate_velocity_estimate(const ParticleSystem& p, double upper_plate_velocit
   for (std::uint32_t i = p.upper_plate.begin; i < p.upper_plate.end; ++i) v_est[i] = Vec3(0, 0, upper_plate_velocity);
 }
 
-KickScan closing_kick(ParticleSystem& p, double half_dt, const std::vector<double>& stiffness,
-                      double speed_limit_sq) {
+KickScan closing_kick(ParticleSystem& p, double half_dt, const std::vector<double>& stiffness, double speed_limit_sq) {
   return kick_and_scan(p, half_dt, true, stiffness, speed_limit_sq);
 }
 

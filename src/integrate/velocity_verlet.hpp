@@ -22,10 +22,10 @@ void plate_velocity_estimate(const ParticleSystem& p, double upper_plate_velocit
 
 // What the closing pass measures over the active free particles.
 struct KickScan {
-  double speed_sq_max = 0;         // m^2/s^2
-  double accel_sq_max = 0;         // m^2/s^4
-  double omega_sq_max = 0;         // 1/s^2, Gershgorin bound 2 S_i / m_i
-  double fluid_density_max = 0;    // kg/m^3
+  double speed_sq_max = 0;           // m^2/s^2
+  double accel_sq_max = 0;           // m^2/s^4
+  double omega_sq_max = 0;           // 1/s^2, Gershgorin bound 2 S_i / m_i
+  double fluid_density_max = 0;      // kg/m^3
   std::int64_t first_too_fast = -1;  // lowest index with speed^2 > limit (or NaN), -1 if none
 };
 

@@ -29,8 +29,9 @@ void write_cracks(hid_t file, const FractureAnalysis& f) {
   h5::set_attribute(id, "min_crack_bonds", std::int64_t(f.rule.min_bonds()));
   h5::set_attribute(id, "area_per_broken_bond_m2", f.rule.area_per_bond);
   h5::set_attribute(id, "crack_regions_final", std::int64_t(f.regions_final));
-  h5::set_attribute(id, "rule", std::string("broken bonds sharing a particle, replayed in break order; a cluster "
-                                            "becomes a crack at min_crack_area_m2; see docs/file-format.md"));
+  h5::set_attribute(id, "rule",
+                    std::string("broken bonds sharing a particle, replayed in break order; a cluster "
+                                "becomes a crack at min_crack_area_m2; see docs/file-format.md"));
   const auto& c = f.cracks;
   using R = const CrackReport&;
   crack_column<std::int64_t>(id, "bonds", H5T_NATIVE_INT64, "1", c, [](R r) { return r.crack.bonds.size(); });
@@ -59,8 +60,9 @@ void write_release(hid_t file, const ReleaseAnalysis& r) {
   h5::Handle hist = h5::create_fixed(id, "direction_histogram", H5T_NATIVE_INT64,
                                      {hsize_t(d.bins.cos_theta), hsize_t(d.bins.azimuth)}, d.counts.data());
   h5::set_variable_string_attribute(hist.id(), "unit", "1");
-  h5::set_attribute(hist.id(), "bins", std::string("rows: cos(theta) in equal steps over [-1, 1]; columns: "
-                                                   "azimuth in equal steps over [-pi, pi); equal areas"));
+  h5::set_attribute(hist.id(), "bins",
+                    std::string("rows: cos(theta) in equal steps over [-1, 1]; columns: "
+                                "azimuth in equal steps over [-pi, pi); equal areas"));
   const double mean[3] = {d.mean_direction.x(), d.mean_direction.y(), d.mean_direction.z()};
   h5::Handle m = h5::create_fixed(id, "mean_direction", H5T_NATIVE_DOUBLE, {3}, mean);
   h5::set_variable_string_attribute(m.id(), "unit", "1");

@@ -22,7 +22,7 @@ struct RunProgress {
   RunSummary::State summary;
   double wall_seconds = 0;  // s, wall time of all sessions up to the checkpoint
   std::int64_t restarts = 0;
-  FluidExits exits;         // where the released fluid left, as far as observed
+  FluidExits exits;  // where the released fluid left, as far as observed
 };
 
 struct Checkpoint {

@@ -100,7 +100,8 @@ void start_single_writer_appending(hid_t file) {
 Handle create_group(hid_t parent, const std::string& path) {
   Handle lcpl(H5Pcreate(H5P_LINK_CREATE), H5Pclose);
   H5Pset_create_intermediate_group(lcpl.id(), 1);
-  return {check_write(H5Gcreate2(parent, path.c_str(), lcpl.id(), H5P_DEFAULT, H5P_DEFAULT), parent, "cannot create group " + path),
+  return {check_write(H5Gcreate2(parent, path.c_str(), lcpl.id(), H5P_DEFAULT, H5P_DEFAULT), parent,
+                      "cannot create group " + path),
           H5Gclose};
 }
 
@@ -157,7 +158,8 @@ void append_rows(hid_t dataset, hid_t type, hsize_t rows, const void* data) {
   Handle file_space(H5Dget_space(dataset), H5Sclose);
   H5Sselect_hyperslab(file_space.id(), H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr);
   Handle mem_space(H5Screate_simple(int(count.size()), count.data(), nullptr), H5Sclose);
-  check_write(H5Dwrite(dataset, type, mem_space.id(), file_space.id(), H5P_DEFAULT, data), dataset, "cannot write a row");
+  check_write(H5Dwrite(dataset, type, mem_space.id(), file_space.id(), H5P_DEFAULT, data), dataset,
+              "cannot write a row");
 }
 
 Handle create_fixed(hid_t parent, const std::string& name, hid_t type, const std::vector<hsize_t>& dims,
@@ -197,7 +199,7 @@ void set_attribute(hid_t object, const std::string& name, const std::string& val
   H5Tset_strpad(type.id(), H5T_STR_NULLPAD);
   Handle space(H5Screate(H5S_SCALAR), H5Sclose);
   Handle a(check_write(H5Acreate2(object, name.c_str(), type.id(), space.id(), H5P_DEFAULT, H5P_DEFAULT), object,
-                 "cannot create attribute " + name),
+                       "cannot create attribute " + name),
            H5Aclose);
   check_write(H5Awrite(a.id(), type.id(), value.empty() ? "" : value.data()), object, "cannot write attribute " + name);
 }
@@ -207,7 +209,7 @@ static void set_scalar(hid_t object, const std::string& name, hid_t type, T valu
   replace_attribute(object, name);
   Handle space(H5Screate(H5S_SCALAR), H5Sclose);
   Handle a(check_write(H5Acreate2(object, name.c_str(), type, space.id(), H5P_DEFAULT, H5P_DEFAULT), object,
-                 "cannot create attribute " + name),
+                       "cannot create attribute " + name),
            H5Aclose);
   check_write(H5Awrite(a.id(), type, &value), object, "cannot write attribute " + name);
 }
@@ -223,7 +225,7 @@ void set_attribute(hid_t object, const std::string& name, const std::vector<int>
   const hsize_t n = value.size();
   Handle space(H5Screate_simple(1, &n, nullptr), H5Sclose);
   Handle a(check_write(H5Acreate2(object, name.c_str(), H5T_NATIVE_INT, space.id(), H5P_DEFAULT, H5P_DEFAULT), object,
-                 "cannot create attribute " + name),
+                       "cannot create attribute " + name),
            H5Aclose);
   check_write(H5Awrite(a.id(), H5T_NATIVE_INT, value.data()), object, "cannot write attribute " + name);
 }
@@ -233,14 +235,15 @@ void set_string_array_attribute(hid_t object, const std::string& name, const std
   std::size_t width = 1;
   for (const std::string& v : values) width = std::max(width, v.size());
   std::vector<char> data(width * values.size(), '\0');
-  for (std::size_t i = 0; i < values.size(); ++i) std::copy(values[i].begin(), values[i].end(), data.begin() + i * width);
+  for (std::size_t i = 0; i < values.size(); ++i)
+    std::copy(values[i].begin(), values[i].end(), data.begin() + i * width);
   Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
   H5Tset_size(type.id(), width);
   H5Tset_strpad(type.id(), H5T_STR_NULLPAD);
   const hsize_t n = values.size();
   Handle space(H5Screate_simple(1, &n, nullptr), H5Sclose);
   Handle a(check_write(H5Acreate2(object, name.c_str(), type.id(), space.id(), H5P_DEFAULT, H5P_DEFAULT), object,
-                 "cannot create attribute " + name),
+                       "cannot create attribute " + name),
            H5Aclose);
   check_write(H5Awrite(a.id(), type.id(), data.data()), object, "cannot write attribute " + name);
 }
@@ -252,7 +255,7 @@ void set_variable_string_attribute(hid_t object, const std::string& name, const 
   H5Tset_cset(type.id(), H5T_CSET_ASCII);
   Handle space(H5Screate(H5S_SCALAR), H5Sclose);
   Handle a(check_write(H5Acreate2(object, name.c_str(), type.id(), space.id(), H5P_DEFAULT, H5P_DEFAULT), object,
-                 "cannot create attribute " + name),
+                       "cannot create attribute " + name),
            H5Aclose);
   const char* text = value.c_str();
   check_write(H5Awrite(a.id(), type.id(), &text), object, "cannot write attribute " + name);
@@ -263,8 +266,8 @@ void set_reference_attribute(hid_t object, const std::string& name, const std::s
   hobj_ref_t ref;
   check_write(H5Rcreate(&ref, object, target.c_str(), H5R_OBJECT, -1), object, "cannot reference " + target);
   Handle space(H5Screate(H5S_SCALAR), H5Sclose);
-  Handle a(check_write(H5Acreate2(object, name.c_str(), H5T_STD_REF_OBJ, space.id(), H5P_DEFAULT, H5P_DEFAULT),
-                       object, "cannot create attribute " + name),
+  Handle a(check_write(H5Acreate2(object, name.c_str(), H5T_STD_REF_OBJ, space.id(), H5P_DEFAULT, H5P_DEFAULT), object,
+                       "cannot create attribute " + name),
            H5Aclose);
   check_write(H5Awrite(a.id(), H5T_STD_REF_OBJ, &ref), object, "cannot write attribute " + name);
 }

@@ -6,9 +6,8 @@
 
 #include <cerrno>
 #include <fstream>
-#include <sstream>
-
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "common/error.hpp"
 #include "io/durable_file.hpp"
@@ -113,11 +112,10 @@ OutputFolder::OutputFolder(const fs::path& dir, FolderUse use) : dir_(dir) {
     if (use == FolderUse::kNewRun && holds_run_files(dir)) {
       const std::string status = stored_run_status(dir);
       const bool finished = status.rfind("completed", 0) == 0;
-      throw Error(dir.string() + ": holds a run (" + (status.empty() ? "status unknown" : "status: " + status) +
-                  "); " +
-                  (finished ? std::string("give another -o")
-                            : "continue it with `capsim run --restart " + dir.string() + "`") +
-                  ", or replace it with --overwrite");
+      throw Error(
+          dir.string() + ": holds a run (" + (status.empty() ? "status unknown" : "status: " + status) + "); " +
+          (finished ? std::string("give another -o") : "continue it with `capsim run --restart " + dir.string() + "`") +
+          ", or replace it with --overwrite");
     }
     if (use == FolderUse::kOverwrite) remove_run_files(dir);
   } catch (...) {

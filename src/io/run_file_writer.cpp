@@ -62,16 +62,33 @@ struct ObservableSpec {
   const char* unit;
 };
 const ObservableSpec kObservableSpecs[] = {
-    {"plate_force", "N"},          {"lower_plate_force", "N"},     {"plate_gap", "m"},
-    {"displacement_percent", "0.01"}, {"broken_bonds", "1"},          {"mean_fluid_pressure", "Pa"},
-    {"fluid_released_fraction", "1"}, {"max_density_deviation", "1"}, {"kinetic_energy", "J"},
-    {"max_speed", "m s-1"},        {"dt", "s"},  {"release_resultant_length", "1"},
+    {"plate_force", "N"},
+    {"lower_plate_force", "N"},
+    {"plate_gap", "m"},
+    {"displacement_percent", "0.01"},
+    {"broken_bonds", "1"},
+    {"mean_fluid_pressure", "Pa"},
+    {"fluid_released_fraction", "1"},
+    {"max_density_deviation", "1"},
+    {"kinetic_energy", "J"},
+    {"max_speed", "m s-1"},
+    {"dt", "s"},
+    {"release_resultant_length", "1"},
 };
 
 std::vector<double> observable_values(const Observables& o) {
-  return {o.plate_force, o.lower_plate_force, o.plate_gap, 100.0 * o.displacement, double(o.broken_bonds),
-          o.mean_fluid_pressure, o.fluid_released_fraction, o.max_density_deviation, o.kinetic_energy, o.max_speed,
-          o.dt, o.release_resultant_length};
+  return {o.plate_force,
+          o.lower_plate_force,
+          o.plate_gap,
+          100.0 * o.displacement,
+          double(o.broken_bonds),
+          o.mean_fluid_pressure,
+          o.fluid_released_fraction,
+          o.max_density_deviation,
+          o.kinetic_energy,
+          o.max_speed,
+          o.dt,
+          o.release_resultant_length};
 }
 
 void write_parameters(hid_t group, const Simulation& sim, const RunMetadata& meta) {
@@ -192,13 +209,20 @@ void RunFileWriter::write_frame(const Simulation& sim) {
   const double t = sim.time();
   const std::vector<std::int32_t> intact = sim.bonds().intact_per_particle(p.size());
   for (auto& [name, e] : particle_elements_) {
-    if (name == layout::kPosition) append_element(e, step, t, H5T_NATIVE_DOUBLE, p.position.data());
-    else if (name == layout::kVelocity) append_element(e, step, t, H5T_NATIVE_DOUBLE, p.velocity.data());
-    else if (name == layout::kSpecies) append_element(e, step, t, H5T_NATIVE_INT8, p.kind.data());
-    else if (name == layout::kDensity) append_element(e, step, t, H5T_NATIVE_DOUBLE, p.density.data());
-    else if (name == layout::kPressure) append_element(e, step, t, H5T_NATIVE_DOUBLE, p.pressure.data());
-    else if (name == layout::kIntactBonds) append_element(e, step, t, H5T_NATIVE_INT32, intact.data());
-    else if (name == layout::kActive) append_element(e, step, t, H5T_NATIVE_UINT8, p.active.data());
+    if (name == layout::kPosition)
+      append_element(e, step, t, H5T_NATIVE_DOUBLE, p.position.data());
+    else if (name == layout::kVelocity)
+      append_element(e, step, t, H5T_NATIVE_DOUBLE, p.velocity.data());
+    else if (name == layout::kSpecies)
+      append_element(e, step, t, H5T_NATIVE_INT8, p.kind.data());
+    else if (name == layout::kDensity)
+      append_element(e, step, t, H5T_NATIVE_DOUBLE, p.density.data());
+    else if (name == layout::kPressure)
+      append_element(e, step, t, H5T_NATIVE_DOUBLE, p.pressure.data());
+    else if (name == layout::kIntactBonds)
+      append_element(e, step, t, H5T_NATIVE_INT32, intact.data());
+    else if (name == layout::kActive)
+      append_element(e, step, t, H5T_NATIVE_UINT8, p.active.data());
   }
   write_bond_record(sim);
   ++frames_;
@@ -285,7 +309,8 @@ void RunFileWriter::finish(const std::string& status, const std::function<nlohma
     {
       h5::Handle f = h5::open_file_readwrite(copy.string());
       h5::Handle params = h5::open_group(f.id(), layout::kParameters);
-      h5::set_attribute(params.id(), "status", "failed: I/O: " + std::string(e.what()) + " (the run itself " + status + ")");
+      h5::set_attribute(params.id(), "status",
+                        "failed: I/O: " + std::string(e.what()) + " (the run itself " + status + ")");
     }
     sync_path(copy);
     rename_durably(copy, path_);

@@ -7,10 +7,9 @@
 // copy that then replaces run.h5 in one rename.
 #include <filesystem>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "analysis/observables.hpp"
 #include "analysis/release_exits.hpp"

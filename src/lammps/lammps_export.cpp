@@ -17,10 +17,14 @@ namespace fs = std::filesystem;
 // LAMMPS atom types: 1 shell, 2 lower plate, 3 upper plate, 4 fluid.
 int lammps_type(Kind k) {
   switch (k) {
-    case Kind::Shell: return 1;
-    case Kind::LowerPlate: return 2;
-    case Kind::UpperPlate: return 3;
-    case Kind::Fluid: return 4;
+    case Kind::Shell:
+      return 1;
+    case Kind::LowerPlate:
+      return 2;
+    case Kind::UpperPlate:
+      return 3;
+    case Kind::Fluid:
+      return 4;
   }
   return 0;
 }
@@ -56,8 +60,9 @@ void write_data(const Scene& s, const SceneConfig& c, const std::string& path, c
   if (!f) throw Error(path + ": cannot write");
   const ParticleSystem& p = s.particles;
   const double w = s.domain_half_width;
-  std::fprintf(f, "LAMMPS data file written by capsim export-lammps (SI units)\n\n%zu atoms\n%zu bonds\n%d atom types\n"
-                  "%zu bond types\n\n%.16e %.16e xlo xhi\n%.16e %.16e ylo yhi\n%.16e %.16e zlo zhi\n\nMasses\n\n",
+  std::fprintf(f,
+               "LAMMPS data file written by capsim export-lammps (SI units)\n\n%zu atoms\n%zu bonds\n%d atom types\n"
+               "%zu bond types\n\n%.16e %.16e xlo xhi\n%.16e %.16e ylo yhi\n%.16e %.16e zlo zhi\n\nMasses\n\n",
                p.size(), s.bonds.size(), p.fluid.size() > 0 ? 4 : 3, types.size(), -w, w, -w, w, s.domain_z_lo,
                s.domain_z_hi);
   std::fprintf(f, "1 %.16e\n2 %.16e\n3 %.16e\n", c.shell.particle_mass, c.shell.particle_mass, c.shell.particle_mass);
@@ -86,19 +91,20 @@ void write_pair_styles(std::FILE* f, const SceneConfig& c, bool sph) {
   const double eps = c.repulsion.epsilon / (lj ? 4.0 : mie_prefactor(a, b));
   const std::string rep = lj ? "lj/cut" : "mie/cut";
   auto rep_coeff = [&](int i, int j) {
-    if (lj) std::fprintf(f, "pair_coeff %d %d %s %.16e %.16e %.16e\n", i, j, sph ? "lj/cut" : "", eps, sigma, sigma);
-    else std::fprintf(f, "pair_coeff %d %d %s %.16e %.16e %g %g %.16e\n", i, j, sph ? "mie/cut" : "", eps, sigma, a, b,
-                      sigma);
+    if (lj)
+      std::fprintf(f, "pair_coeff %d %d %s %.16e %.16e %.16e\n", i, j, sph ? "lj/cut" : "", eps, sigma, sigma);
+    else
+      std::fprintf(f, "pair_coeff %d %d %s %.16e %.16e %g %g %.16e\n", i, j, sph ? "mie/cut" : "", eps, sigma, a, b,
+                   sigma);
   };
   if (!sph) {
-    std::fprintf(f, "pair_style %s %.16e\npair_coeff * * 0.0 %.16e%s\n", rep.c_str(), sigma, sigma,
-                 lj ? "" : " 12 6");
+    std::fprintf(f, "pair_style %s %.16e\npair_coeff * * 0.0 %.16e%s\n", rep.c_str(), sigma, sigma, lj ? "" : " 12 6");
   } else {
     const double h = c.support_radius();
     std::fprintf(f, "pair_style hybrid/overlay sph/rhosum 1 sph/taitwater %s %.16e\n", rep.c_str(), sigma);
     std::fprintf(f, "pair_coeff 4 4 sph/rhosum %.16e\n", h);
-    std::fprintf(f, "pair_coeff 4 4 sph/taitwater %.16e %.16e %.16e %.16e\n", c.fluid.rest_density,
-                 c.fluid.sound_speed, c.alpha(), h);
+    std::fprintf(f, "pair_coeff 4 4 sph/taitwater %.16e %.16e %.16e %.16e\n", c.fluid.rest_density, c.fluid.sound_speed,
+                 c.alpha(), h);
     std::fprintf(f, "pair_coeff * * %s 0.0 %.16e%s\n", rep.c_str(), sigma, lj ? "" : " 12 6");
     for (int plate : {1, 2, 3}) rep_coeff(plate, 4);
   }
@@ -111,11 +117,13 @@ void write_pair_styles(std::FILE* f, const SceneConfig& c, bool sph) {
 std::vector<std::string> dropped_physics(const SceneConfig& c, bool sph) {
   std::vector<std::string> d;
   if (sph && c.coupling.virtual_particles)
-    d.push_back("capsim's virtual particles (solids in the fluid's density and pressure, no-slip): LAMMPS couples "
-                "fluid and solids by Eq. 12 alone; set coupling.virtual_particles=false for the same physics");
+    d.push_back(
+        "capsim's virtual particles (solids in the fluid's density and pressure, no-slip): LAMMPS couples "
+        "fluid and solids by Eq. 12 alone; set coupling.virtual_particles=false for the same physics");
   if (sph && c.fluid.density_kernel != DensityKernel::Quadric)
-    d.push_back("the Lucy density sum: LAMMPS's sph/rhosum sums with the quadric kernel, so the exported fluid "
-                "does not start at rest density; set fluid.density_kernel=quadric for the same start");
+    d.push_back(
+        "the Lucy density sum: LAMMPS's sph/rhosum sums with the quadric kernel, so the exported fluid "
+        "does not start at rest density; set fluid.density_kernel=quadric for the same start");
   if (c.integrator.mode == TimestepMode::Adaptive)
     d.push_back("the adaptive timestep: LAMMPS runs the fixed integrator.dt");
   if (c.repulsion.shift_force)
@@ -128,10 +136,12 @@ void write_input(const SceneConfig& c, const Scene& s, const std::string& path, 
   std::FILE* f = std::fopen(path.c_str(), "w");
   if (!f) throw IoError(path + ": cannot write");
   const bool sph = s.particles.fluid.size() > 0;
-  std::fprintf(f, "# capsim export-lammps: %s\n# Run: lmp -in %s [-var steps N] [-var thermo_every N]\n", c.name.c_str(),
-               fs::path(path).filename().c_str());
-  std::fprintf(f, "# Carried: harmonic shell bonds with bond/break, Eq. 12 repulsion%s, fixed dt, plate at constant "
-                  "speed.\n", sph ? ", SPH fluid (sph/rhosum quadric density, sph/taitwater Lucy forces)" : "");
+  std::fprintf(f, "# capsim export-lammps: %s\n# Run: lmp -in %s [-var steps N] [-var thermo_every N]\n",
+               c.name.c_str(), fs::path(path).filename().c_str());
+  std::fprintf(f,
+               "# Carried: harmonic shell bonds with bond/break, Eq. 12 repulsion%s, fixed dt, plate at constant "
+               "speed.\n",
+               sph ? ", SPH fluid (sph/rhosum quadric density, sph/taitwater Lucy forces)" : "");
   const std::vector<std::string> dropped = dropped_physics(c, sph);
   if (dropped.empty()) std::fprintf(f, "# Dropped: nothing this scene uses.\n");
   for (const std::string& d : dropped) std::fprintf(f, "# Dropped: %s.\n", d.c_str());
@@ -161,8 +171,9 @@ void write_input(const SceneConfig& c, const Scene& s, const std::string& path, 
   // cumulative count): the cross-check finds the first break from them.
   std::fprintf(f, "compute plate_fz upper reduce sum fz\nthermo_style custom step time c_plate_fz");
   for (std::size_t t = 0; t < r0_of_type.size(); ++t) std::fprintf(f, " f_break%zu[2]", t + 1);
-  std::fprintf(f, "\nthermo_modify norm no lost ignore format float %%.16e\nvariable thermo_every index %ld\n"
-                  "thermo ${thermo_every}\ntimestep %.16e\nrun ${steps}\n",
+  std::fprintf(f,
+               "\nthermo_modify norm no lost ignore format float %%.16e\nvariable thermo_every index %ld\n"
+               "thermo ${thermo_every}\ntimestep %.16e\nrun ${steps}\n",
                std::max(1L, steps / 100), c.integrator.dt);
   std::fclose(f);
 }

@@ -28,10 +28,10 @@
 namespace capsim {
 
 struct LammpsExport {
-  std::string data_file;    // path written
-  std::string input_file;   // path written
+  std::string data_file;   // path written
+  std::string input_file;  // path written
   std::size_t bond_types = 0;
-  long default_steps = 0;   // steps to reach run.end_displacement at the plate speed
+  long default_steps = 0;             // steps to reach run.end_displacement at the plate speed
   std::vector<std::string> warnings;  // physics of the scene that the LAMMPS run will not have
 };
 

@@ -15,7 +15,8 @@ void CellGrid::configure(const Vec3& lo, const Vec3& hi, double min_cell_size) {
     inv_size_[d] = dims_[d] / extent;
   }
   const double cells = double(dims_[0]) * dims_[1] * dims_[2];
-  if (cells > 2e8) throw Error("neighbour grid: domain too large for the cell size (" + std::to_string(cells) + " cells)");
+  if (cells > 2e8)
+    throw Error("neighbour grid: domain too large for the cell size (" + std::to_string(cells) + " cells)");
   start_.resize(static_cast<std::size_t>(cells) + 1);  // fill() zeroes it
 }
 

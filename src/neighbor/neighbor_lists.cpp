@@ -1,11 +1,11 @@
 #include "neighbor/neighbor_lists.hpp"
 
-#include "particles/block_loops.hpp"
-
 #include <omp.h>
 
 #include <algorithm>
 #include <cstring>
+
+#include "particles/block_loops.hpp"
 
 namespace capsim {
 

@@ -6,10 +6,14 @@ namespace capsim {
 
 const char* kind_name(Kind k) {
   switch (k) {
-    case Kind::Fluid: return "fluid";
-    case Kind::Shell: return "shell";
-    case Kind::LowerPlate: return "lower_plate";
-    case Kind::UpperPlate: return "upper_plate";
+    case Kind::Fluid:
+      return "fluid";
+    case Kind::Shell:
+      return "shell";
+    case Kind::LowerPlate:
+      return "lower_plate";
+    case Kind::UpperPlate:
+      return "upper_plate";
   }
   return "?";
 }
@@ -21,8 +25,10 @@ std::uint32_t ParticleSystem::add(Kind k, const Vec3& x, double m) {
   position.push_back(x);
   mass.push_back(m);
   kind.push_back(k);
-  IndexRange* r = k == Kind::Fluid ? &fluid : k == Kind::Shell ? &shell
-                : k == Kind::LowerPlate ? &lower_plate : &upper_plate;
+  IndexRange* r = k == Kind::Fluid        ? &fluid
+                  : k == Kind::Shell      ? &shell
+                  : k == Kind::LowerPlate ? &lower_plate
+                                          : &upper_plate;
   if (r->size() == 0) r->begin = i;
   r->end = i + 1;
   return i;

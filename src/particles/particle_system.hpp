@@ -20,12 +20,12 @@ struct IndexRange {
 };
 
 struct ParticleSystem {
-  std::vector<Vec3> position;   // m
-  std::vector<Vec3> velocity;   // m/s
-  std::vector<Vec3> force;      // N
-  std::vector<double> mass;     // kg
-  std::vector<double> density;  // kg/m^3 (fluid; rest density elsewhere)
-  std::vector<double> pressure; // Pa (fluid; 0 elsewhere)
+  std::vector<Vec3> position;    // m
+  std::vector<Vec3> velocity;    // m/s
+  std::vector<Vec3> force;       // N
+  std::vector<double> mass;      // kg
+  std::vector<double> density;   // kg/m^3 (fluid; rest density elsewhere)
+  std::vector<double> pressure;  // Pa (fluid; 0 elsewhere)
   std::vector<Kind> kind;
   std::vector<std::uint8_t> active;  // 0 once a particle has left the domain
 
@@ -35,7 +35,7 @@ struct ParticleSystem {
   // Appends n particles of one kind; kinds must be added in enum order.
   std::uint32_t add(Kind k, const Vec3& x, double m);
   void reserve(std::size_t n);  // room for n particles: no regrowth while adding
-  void finish();  // sizes the derived arrays once all particles are added
+  void finish();                // sizes the derived arrays once all particles are added
 };
 
 }  // namespace capsim

@@ -16,7 +16,12 @@ namespace capsim {
 class RepulsivePair {
  public:
   RepulsivePair(double epsilon, double sigma, double a, double b, bool shift_force = false)
-      : eps_(epsilon), sigma_(sigma), a_(a), b_(b), ia_(as_int(a)), ib_(as_int(b)),
+      : eps_(epsilon),
+        sigma_(sigma),
+        a_(a),
+        b_(b),
+        ia_(as_int(a)),
+        ib_(as_int(b)),
         f_sigma_(shift_force ? epsilon * (a - b) / sigma : 0.0) {}
 
   double cutoff() const { return sigma_; }

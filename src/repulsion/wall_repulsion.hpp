@@ -9,8 +9,8 @@
 namespace capsim {
 
 struct WallLoads {
-  double on_upper = 0;  // N, z force on the upper plate (positive = pushed up)
-  double on_lower = 0;  // N, z force on the lower plate (negative = pushed down)
+  double on_upper = 0;         // N, z force on the upper plate (positive = pushed up)
+  double on_lower = 0;         // N, z force on the lower plate (negative = pushed down)
   double stiffness_upper = 0;  // N/m, summed contact stiffness on the upper plate
 };
 

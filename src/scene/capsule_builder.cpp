@@ -48,7 +48,8 @@ void cut_sites(const SceneConfig& c, std::vector<Site>& shell, std::vector<Site>
       for (int iz = -n; iz <= n; ++iz) {
         const double r = dl * std::sqrt(double(ix * ix + iy * iy + iz * iz));
         const Site site{ix, iy, iz};
-        if (r <= r_out + tol && r >= r_in - tol) shell.push_back(site);
+        if (r <= r_out + tol && r >= r_in - tol)
+          shell.push_back(site);
         else if (r < r_in - tol && !near_shell(site, reach, clearance * clearance, dl, r_in, tol))
           fluid.push_back(site);
       }
@@ -68,9 +69,8 @@ void bond_shell(const SceneConfig& c, const std::vector<Site>& sites, std::uint3
   for (std::size_t k = 0; k < sites.size(); ++k)
     index[site_key(sites[k].ix, sites[k].iy, sites[k].iz)] = first + static_cast<std::uint32_t>(k);
   // Half of the 6 nearest and 12 next-nearest offsets: each bond once.
-  static const std::array<std::array<int, 3>, 9> offsets = {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1},
-                                                             {1, 1, 0}, {1, -1, 0}, {1, 0, 1},
-                                                             {1, 0, -1}, {0, 1, 1}, {0, 1, -1}}};
+  static const std::array<std::array<int, 3>, 9> offsets = {
+      {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 0}, {1, -1, 0}, {1, 0, 1}, {1, 0, -1}, {0, 1, 1}, {0, 1, -1}}};
   const std::size_t n_offsets = c.shell.next_nearest_bonds ? 9 : 3;
   for (std::size_t k = 0; k < sites.size(); ++k)
     for (std::size_t o = 0; o < n_offsets; ++o) {
@@ -119,13 +119,15 @@ Scene build_scene(const SceneConfig& c) {
   Scene s;
   std::vector<Site> shell, fluid;
   const bool box = c.geometry.kind == Geometry::FluidBox;
-  if (box) cut_box_sites(c, fluid);
-  else cut_sites(c, shell, fluid);
+  if (box)
+    cut_box_sites(c, fluid);
+  else
+    cut_sites(c, shell, fluid);
   if (!box && shell.empty()) throw Error("scene: the lattice has no shell sites; reduce lattice.spacing");
   const double dl = c.lattice.spacing;
-  s.fluid_particle_mass = c.fluid.particle_mass
-                              ? *c.fluid.particle_mass
-                              : c.fluid.rest_density / lattice_kernel_sum(dl, c.support_radius(), c.fluid.density_kernel);
+  s.fluid_particle_mass =
+      c.fluid.particle_mass ? *c.fluid.particle_mass
+                            : c.fluid.rest_density / lattice_kernel_sum(dl, c.support_radius(), c.fluid.density_kernel);
 
   auto& p = s.particles;
   const std::size_t plate_side = 2 * static_cast<std::size_t>(std::floor(0.5 * c.plates.width / dl)) + 1;

@@ -63,8 +63,10 @@ void check_initial_separation(const ParticleSystem& p, double spacing) {
   const bool plate_contact = p.shell.contains(a) && !p.shell.contains(b) && !p.fluid.contains(b);
   char hint[200] = "";
   if (plate_contact)
-    std::snprintf(hint, sizeof hint, ". The plates start sigma = repulsion.sigma_ratio x lattice.spacing from the "
-                  "shell: repulsion.sigma_ratio must be at least %.3g", kMinSeparationRatio);
+    std::snprintf(hint, sizeof hint,
+                  ". The plates start sigma = repulsion.sigma_ratio x lattice.spacing from the "
+                  "shell: repulsion.sigma_ratio must be at least %.3g",
+                  kMinSeparationRatio);
   throw Error("scene: overlapping initial particles: " + describe(p, a) + " and " + describe(p, b) + tail + hint);
 }
 

@@ -7,17 +7,17 @@
 namespace capsim {
 
 struct PlateGeometry {
-  double lower_z = 0;        // m, plane of the lower plate's contact layer (fixed)
-  double upper_z = 0;        // m, plane of the upper plate's contact layer (moves)
+  double lower_z = 0;  // m, plane of the lower plate's contact layer (fixed)
+  double upper_z = 0;  // m, plane of the upper plate's contact layer (moves)
 };
 
 struct Scene {
   ParticleSystem particles;
   BondNetwork bonds;
   PlateGeometry plates;
-  double fluid_particle_mass = 0;   // kg, rho0 / (lattice kernel sum)
-  double capsule_height = 0;        // m, H0: displacement is plate travel / H0
-  double domain_half_width = 0;     // m, lateral extent; beyond it particles leave
+  double fluid_particle_mass = 0;           // kg, rho0 / (lattice kernel sum)
+  double capsule_height = 0;                // m, H0: displacement is plate travel / H0
+  double domain_half_width = 0;             // m, lateral extent; beyond it particles leave
   double domain_z_lo = 0, domain_z_hi = 0;  // m
 };
 

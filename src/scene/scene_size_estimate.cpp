@@ -44,8 +44,8 @@ SceneSizeEstimate estimate_scene_size(const SceneConfig& c) {
   const auto pairs_within = [&](double ratio) { return 0.5 * 4.0 / 3.0 * kPi * std::pow(ratio, 3); };
   const double cutoff = std::max(c.fluid.support_ratio, c.repulsion.sigma_ratio) + c.integrator.skin_ratio;
   if (cutoff > 1.4 + 1e-9) e.neighbor_pairs = e.particles * (pairs_within(cutoff) - pairs_within(1.4));
-  e.bytes = kFixedBytes + kBytesPerParticle * e.particles + kBytesPerBond * e.bonds +
-            kBytesPerExtraPair * e.neighbor_pairs;
+  e.bytes =
+      kFixedBytes + kBytesPerParticle * e.particles + kBytesPerBond * e.bonds + kBytesPerExtraPair * e.neighbor_pairs;
   // A spacing so small that the counts overflow to inf (and inf - inf to NaN) is infinitely large.
   for (double* v : {&e.lattice_sites, &e.lattice_half_extent, &e.fluid, &e.shell, &e.plate, &e.particles, &e.bonds,
                     &e.neighbor_pairs, &e.bytes})
@@ -75,8 +75,10 @@ std::string format_bytes(double bytes) {
     bytes /= 1000;
     ++u;
   }
-  if (bytes >= 1000) std::snprintf(buf, sizeof buf, "%.3g %s", bytes, units[u]);
-  else std::snprintf(buf, sizeof buf, "%.1f %s", bytes, units[u]);
+  if (bytes >= 1000)
+    std::snprintf(buf, sizeof buf, "%.3g %s", bytes, units[u]);
+  else
+    std::snprintf(buf, sizeof buf, "%.1f %s", bytes, units[u]);
   return buf;
 }
 
@@ -95,11 +97,13 @@ void require_scene_fits(const SceneConfig& c) {
   what += counts;
   if (!(e.lattice_half_extent <= kMaxLatticeHalfExtent) || !(e.particles <= kMaxParticles))
     throw Error(what + ": more than capsim can index (at most " + std::to_string(long(kMaxLatticeHalfExtent)) +
-                " sites from the centre to the edge of the lattice, 4e9 particles); increase lattice.spacing, or make the capsule, box or plate smaller");
+                " sites from the centre to the edge of the lattice, 4e9 particles); increase lattice.spacing, or make "
+                "the capsule, box or plate smaller");
   const std::optional<double> available = available_memory_bytes();
   if (available && !(e.bytes <= *available))
     throw Error(what + ", which need about " + format_bytes(e.bytes) + " of memory; this machine has " +
-                format_bytes(*available) + " available (MemAvailable); increase lattice.spacing, or use a "
+                format_bytes(*available) +
+                " available (MemAvailable); increase lattice.spacing, or use a "
                 "smaller capsule, box or plate or a shorter cut-off");
 }
 

@@ -12,13 +12,13 @@
 namespace capsim {
 
 struct SceneSizeEstimate {
-  double lattice_sites = 0;    // sites the builder visits (the cube around the capsule or box)
-  double lattice_half_extent = 0;  // sites from the centre to the cube's face
+  double lattice_sites = 0;                // sites the builder visits (the cube around the capsule or box)
+  double lattice_half_extent = 0;          // sites from the centre to the cube's face
   double fluid = 0, shell = 0, plate = 0;  // particles (upper bounds; the builder leaves a clearance)
   double particles = 0;
-  double bonds = 0;  // upper bound: every shell site with all its bond partners
+  double bonds = 0;           // upper bound: every shell site with all its bond partners
   double neighbor_pairs = 0;  // Verlet-list pairs beyond those the per-particle figure includes
-  double bytes = 0;  // peak memory of a run
+  double bytes = 0;           // peak memory of a run
 };
 
 // Measured peak RSS per particle is 216 B (1 thread) and 279 B (2 threads)

@@ -12,15 +12,15 @@ namespace capsim {
 
 struct BlowUpReport {
   std::int64_t step = 0;
-  double time = 0;                 // s
-  std::int64_t particle = -1;      // index in run.h5; -1 for the upper plate itself
-  std::string kind;                // fluid, shell, upper plate, ...
-  Vec3 position = Vec3::Zero();    // m
-  Vec3 velocity = Vec3::Zero();    // m/s
-  std::string cause;               // what the guard saw
-  std::string term;                // force term with the largest force on the particle
-  double term_force = 0;           // N, that force's magnitude
-  std::string message;             // all of the above in one line
+  double time = 0;               // s
+  std::int64_t particle = -1;    // index in run.h5; -1 for the upper plate itself
+  std::string kind;              // fluid, shell, upper plate, ...
+  Vec3 position = Vec3::Zero();  // m
+  Vec3 velocity = Vec3::Zero();  // m/s
+  std::string cause;             // what the guard saw
+  std::string term;              // force term with the largest force on the particle
+  double term_force = 0;         // N, that force's magnitude
+  std::string message;           // all of the above in one line
 };
 
 class BlowUpError : public Error {

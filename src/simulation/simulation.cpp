@@ -29,8 +29,8 @@ double body_height(const ParticleSystem& p) {
 }
 
 SphParams sph_params(const SceneConfig& c, double fluid_mass) {
-  return {c.support_radius(), c.fluid.rest_density, c.fluid.sound_speed, c.alpha(),     c.fluid.viscosity_b,
-          fluid_mass,         c.fluid.density_kernel, c.coupling.virtual_particles};
+  return {c.support_radius(),  c.fluid.rest_density, c.fluid.sound_speed,    c.alpha(),
+          c.fluid.viscosity_b, fluid_mass,           c.fluid.density_kernel, c.coupling.virtual_particles};
 }
 
 }  // namespace
@@ -41,8 +41,8 @@ Simulation::Simulation(const SceneConfig& config)
       repulsion_(config.repulsion.epsilon, config.sigma(), config.repulsion.exponent_a, config.repulsion.exponent_b,
                  config.repulsion.shift_force),
       wall_(repulsion_),
-      bond_{config.shell.kb(), HarmonicBond::gamma_for(config.shell.damping_ratio, config.shell.kb(),
-                                                       config.shell.particle_mass)},
+      bond_{config.shell.kb(),
+            HarmonicBond::gamma_for(config.shell.damping_ratio, config.shell.kb(), config.shell.particle_mass)},
       plate_(config.plates, scene_.plates.upper_z, config.settle.duration),
       dt_control_(config.integrator.safety, config.integrator.dt_max, config.integrator.dt_min) {
   ParticleSystem& p = scene_.particles;
@@ -67,8 +67,8 @@ Simulation::Simulation(const SceneConfig& config)
   neighbors_.configure(neighbor_plan(), p);
   neighbors_.build(p);
   compute_forces();
-  dt_ = config.integrator.mode == TimestepMode::Fixed ? config.integrator.dt
-                                                      : dt_control_.next(stability_limits(), 0.0);
+  dt_ =
+      config.integrator.mode == TimestepMode::Fixed ? config.integrator.dt : dt_control_.next(stability_limits(), 0.0);
 }
 
 NeighborPlan Simulation::neighbor_plan() const {
@@ -181,8 +181,10 @@ std::size_t Simulation::compute_forces(std::uint32_t terms, const BondBreakRule*
   lap(times_.density);
   if (sph_ && (terms & kTermSph)) sph_->add_fluid_forces(ctx, acc_);
   lap(times_.sph);
-  if ((terms & kTermBonds) && breaking) broke = break_and_add_bond_forces(ctx, scene_.bonds, *breaking, bond_, acc_);
-  else if (terms & kTermBonds) add_bond_forces(ctx, bond_, acc_);
+  if ((terms & kTermBonds) && breaking)
+    broke = break_and_add_bond_forces(ctx, scene_.bonds, *breaking, bond_, acc_);
+  else if (terms & kTermBonds)
+    add_bond_forces(ctx, bond_, acc_);
   lap(times_.bonds);
   if (coupling_ && (terms & kTermCoupling)) coupling_->add_forces(ctx, acc_);
   if (terms & kTermShellPlate) add_shell_plate_repulsion(ctx, repulsion_, acc_);
@@ -300,7 +302,8 @@ BlowUpReport Simulation::diagnose(std::int64_t i, const std::string& cause) {
     r.velocity = Vec3(0, 0, plate_.velocity());
     r.term = "plate drive";
     r.term_force = loads_.upper;
-    std::snprintf(head, sizeof head, "blow-up at step %lld (t = %.6g s): upper plate at z = %.4g m: %s; load on it %.3g N",
+    std::snprintf(head, sizeof head,
+                  "blow-up at step %lld (t = %.6g s): upper plate at z = %.4g m: %s; load on it %.3g N",
                   static_cast<long long>(step_), time_, plate_.z(), cause.c_str(), loads_.upper);
     r.message = head;
     return r;
@@ -308,9 +311,11 @@ BlowUpReport Simulation::diagnose(std::int64_t i, const std::string& cause) {
   r.kind = kind_name(p.kind[i]);
   r.position = p.position[i];
   r.velocity = p.velocity[i];
-  std::snprintf(head, sizeof head, "blow-up at step %lld (t = %.6g s): %s particle %lld at (%.4g, %.4g, %.4g) m: %s; "
-                "force on it by term:", static_cast<long long>(step_), time_, r.kind.c_str(),
-                static_cast<long long>(i), p.position[i].x(), p.position[i].y(), p.position[i].z(), cause.c_str());
+  std::snprintf(head, sizeof head,
+                "blow-up at step %lld (t = %.6g s): %s particle %lld at (%.4g, %.4g, %.4g) m: %s; "
+                "force on it by term:",
+                static_cast<long long>(step_), time_, r.kind.c_str(), static_cast<long long>(i), p.position[i].x(),
+                p.position[i].y(), p.position[i].z(), cause.c_str());
   std::string msg = head;
   const std::vector<Vec3> saved = p.force;
   const PlateLoads saved_loads = loads_;

@@ -10,7 +10,9 @@ namespace capsim {
 class LucyKernel {
  public:
   explicit LucyKernel(double h)
-      : h_(h), inv_h_(1.0 / h), w_norm_(105.0 / (16.0 * M_PI * h * h * h)),
+      : h_(h),
+        inv_h_(1.0 / h),
+        w_norm_(105.0 / (16.0 * M_PI * h * h * h)),
         grad_norm_(-315.0 / (4.0 * M_PI * h * h * h * h)) {}
 
   double support() const { return h_; }

@@ -12,8 +12,10 @@ SphFluid::SphFluid(const SphParams& params, int threads)
       threads_(threads) {}
 
 void SphFluid::compute_density(const ForceContext& ctx) {
-  if (params_.density_kernel == DensityKernel::Quadric) sum_density(ctx, QuadricKernel(kernel_.support()));
-  else sum_density(ctx, kernel_);
+  if (params_.density_kernel == DensityKernel::Quadric)
+    sum_density(ctx, QuadricKernel(kernel_.support()));
+  else
+    sum_density(ctx, kernel_);
 }
 
 template <typename Kernel>

@@ -7,10 +7,10 @@
 //   F_i   = -sum_j m_i m_j (P_i/rho_i^2 + P_j/rho_j^2 + Pi_ij) grad_i W(r_ij),  F_j = -F_i
 // grad_i W points from j to i times dW/dr < 0, so positive pressure repels.
 #include "common/thread_buffers.hpp"
+#include "config/scene_config.hpp"
 #include "forces/force_accumulator.hpp"
 #include "forces/force_context.hpp"
 #include "sph/artificial_viscosity.hpp"
-#include "config/scene_config.hpp"
 #include "sph/lucy_kernel.hpp"
 #include "sph/tait_eos.hpp"
 

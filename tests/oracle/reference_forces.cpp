@@ -47,7 +47,10 @@ double monaghan_pi(const SceneConfig& c, double v_dot_r, double r_sq, double rho
 struct Eq12 {
   double eps, sigma, a, b, f_sigma;
   explicit Eq12(const SceneConfig& c)
-      : eps(c.repulsion.epsilon), sigma(c.sigma()), a(c.repulsion.exponent_a), b(c.repulsion.exponent_b),
+      : eps(c.repulsion.epsilon),
+        sigma(c.sigma()),
+        a(c.repulsion.exponent_a),
+        b(c.repulsion.exponent_b),
         f_sigma(c.repulsion.shift_force ? c.repulsion.epsilon * (a - b) / c.sigma() : 0.0) {}
   double energy(double r) const {
     return eps * (std::pow(sigma / r, a) - std::pow(sigma / r, b)) + (r - sigma) * f_sigma;
@@ -111,7 +114,9 @@ void Term::add(const Term& o) {
   upper_stiffness_scale += o.upper_stiffness_scale;
 }
 
-double pressure(const SceneConfig& c, double rho) { return tait_b(c) * (std::pow(rho / c.fluid.rest_density, 7) - 1.0); }
+double pressure(const SceneConfig& c, double rho) {
+  return tait_b(c) * (std::pow(rho / c.fluid.rest_density, 7) - 1.0);
+}
 
 std::vector<double> density(const State& s) {
   const ParticleSystem& p = s.particles;

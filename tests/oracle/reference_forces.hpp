@@ -32,17 +32,17 @@ namespace capsim::oracle {
 // Everything a force evaluation reads, and nothing derived by the fast path.
 struct State {
   const SceneConfig& config;
-  const ParticleSystem& particles;     // positions, kinds, masses, active flags
-  const std::vector<Vec3>& velocity;   // m/s, the velocity estimate the viscous terms read
-  const BondNetwork& bonds;            // bond list with its break record
-  double lower_plate_z = 0;            // m, contact planes (analytic walls)
-  double upper_plate_z = 0;            // m
+  const ParticleSystem& particles;    // positions, kinds, masses, active flags
+  const std::vector<Vec3>& velocity;  // m/s, the velocity estimate the viscous terms read
+  const BondNetwork& bonds;           // bond list with its break record
+  double lower_plate_z = 0;           // m, contact planes (analytic walls)
+  double upper_plate_z = 0;           // m
 };
 
 struct Term {
-  std::vector<Vec3> force;         // N
-  std::vector<double> stiffness;   // N/m
-  double energy = 0;               // J
+  std::vector<Vec3> force;        // N
+  std::vector<double> stiffness;  // N/m
+  double energy = 0;              // J
   // Tolerance scales: per particle, the sum over its pairs of the magnitudes
   // of the parts each pair force (N) and stiffness (N/m) is computed from;
   // the same for the energy (J). A value that is a difference of larger
@@ -53,7 +53,8 @@ struct Term {
   double on_upper = 0, on_lower = 0, upper_stiffness = 0;
   double on_upper_scale = 0, on_lower_scale = 0, upper_stiffness_scale = 0;
 
-  explicit Term(std::size_t n) : force(n, Vec3::Zero()), stiffness(n, 0.0), force_scale(n, 0.0), stiffness_scale(n, 0.0) {}
+  explicit Term(std::size_t n)
+      : force(n, Vec3::Zero()), stiffness(n, 0.0), force_scale(n, 0.0), stiffness_scale(n, 0.0) {}
   void add(const Term& o);
 };
 
@@ -66,12 +67,12 @@ double pressure(const SceneConfig& c, double rho);
 // sum m u(rho_i) over the active fluid, J (the internal energy of sph/tait_eos.hpp).
 double fluid_internal_energy(const State& s, const std::vector<double>& rho);
 
-Term sph_fluid(const State& s, const std::vector<double>& rho);      // kTermSph (no energy, no stiffness)
-Term coupling(const State& s, const std::vector<double>& rho);       // kTermCoupling
-Term bonds(const State& s);                                           // kTermBonds, intact bonds
-Term shell_plate(const State& s);                                     // kTermShellPlate
-Term walls(const State& s);                                           // kTermWalls
-Term gravity(const State& s);                                         // kTermGravity
+Term sph_fluid(const State& s, const std::vector<double>& rho);  // kTermSph (no energy, no stiffness)
+Term coupling(const State& s, const std::vector<double>& rho);   // kTermCoupling
+Term bonds(const State& s);                                      // kTermBonds, intact bonds
+Term shell_plate(const State& s);                                // kTermShellPlate
+Term walls(const State& s);                                      // kTermWalls
+Term gravity(const State& s);                                    // kTermGravity
 // Every term of the scene, as Simulation::compute_forces(kAllTerms) selects them.
 Term all_terms(const State& s, const std::vector<double>& rho);
 
