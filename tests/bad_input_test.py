@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Table-driven bad-input suite (issue 12): every case of tests/bad_input/cases.tsv
+"""Table-driven bad-input suite (docs/config.md, input decisions): every case of tests/bad_input/cases.tsv
 runs in a fresh temporary folder with a 10 s timeout and must end with the
 expected exit status and a stderr that contains the expected fragment, and
 never with an abort (std::terminate, a signal).

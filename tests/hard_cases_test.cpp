@@ -1,4 +1,4 @@
-// The hard cases of issue 6, coarse and short enough for CI; the same scene
+// The hard cases (paper/DEVIATIONS.md D31), coarse and short enough for CI; the same scene
 // files (tests/hard_cases/, paper/scenes/) run in full with `make stability`.
 // Each case either completes with bounded energy and no NaN, or stops with a
 // blow-up report naming particle, term and step, or (overlap) is refused.

@@ -70,7 +70,7 @@ TEST(PlateDrive, ConstantLoadWithoutDampingIsExact) {
 }
 
 // M dv/dt = L - M v / tau:  v = a tau (1 - e^(-t/tau)),  z = z0 + a tau t - a tau^2 (1 - e^(-t/tau)).
-// Finding (tracker #13, item 4): the plate's dashpot is first order in dt, not second. Both half
+// Finding of the oracle tests: the plate's dashpot is first order in dt, not second. Both half
 // kicks damp with the velocity they start from, so the closing kick uses v(t + dt/2) where the
 // trapezoid needs v(t + dt); the velocity gains (dt^2 / 4 tau) dv/dt a step, i.e. the numerical plate
 // runs on a clock fast by eps = dt / (4 tau):  z_num(t) - z(t) = eps (t v(t) - (z(t) - z0)) + O(dt^2).

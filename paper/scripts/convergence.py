@@ -1,4 +1,4 @@
-"""Speed against error (issue 6): the metrics of every point of
+"""Speed against error (docs/convergence.md): the metrics of every point of
 convergence_points.py against its sweep's reference, the noise floor, the
 Pareto figure (error against CPU time, front marked) and the table.
 

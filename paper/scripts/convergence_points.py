@@ -1,4 +1,4 @@
-"""The points of the speed-against-error study (issue 6, `make -C paper
+"""The points of the speed-against-error study (docs/convergence.md, `make -C paper
 convergence`): every sweep, its points, the `--set` overrides of each point
 and the reference point each sweep is measured against.
 

@@ -291,7 +291,7 @@ std::string config_reference_markdown() {
       << "overridden on the command line with `--set section.key=value`. Unknown keys, values of the\n"
       << "wrong type or out of range, and inconsistent combinations are errors naming file, line,\n"
       << "value and what was expected; nothing is clamped. All units are SI.\n\n"
-      << "What is not a scene, and other input decisions (issue 12):\n\n"
+      << "What is not a scene, and other input decisions:\n\n"
       << "- A scene argument must be a text file with at least one known `[section]`: a directory, an empty\n"
       << "  file, binary content (a NUL or other control byte, invalid UTF-8), an unknown `[section]` or a line\n"
       << "  that is neither `[section]` nor `key = value` is an error naming the file (and line). The\n"

@@ -1,5 +1,5 @@
 #pragma once
-// The reference oracle (tracker #13, item 4; the OpenMM pattern): every force
+// The reference oracle (the OpenMM pattern; ARCHITECTURE.md): every force
 // term of capsim written as the plainest O(N^2) serial loop over all particle
 // pairs (or all bonds), with no neighbour list, cell grid, thread, buffer or
 // fusion, and the formulas written out again from the evaluator headers
