@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -204,9 +205,10 @@ fs::path write_launcher(const std::string& name, const std::string& body) {
 }  // namespace
 
 // --launcher with a real launcher that loses every child once: the first start of each run is killed
-// (SIGKILL) a moment after capsim wrote its first checkpoint; the design starts it again from the
-// checkpoint, records both attempts, and ends with the same runs, bit for bit, as without a launcher.
+// (SIGKILL, injected by strace at a fixed system call) after capsim wrote its first checkpoint; the design starts it
+// again from the checkpoint, records both attempts, and ends with the same runs, bit for bit, as without a launcher.
 TEST(DesignCommand, ALauncherThatLosesEachRunOnceIsRetriedFromTheCheckpoint) {
+  if (std::system("command -v strace >/dev/null 2>&1") != 0) GTEST_SKIP() << "strace (Debian strace) not installed";
   const fs::path plain = fresh("launcher-plain"), flaky_dir = fresh("launcher-flaky");
   const std::string design =
       std::string("design ") + kScene + " --target-peak-force 1e-3 --free E --bounds E=3e6:1e7 --noise-runs 0 -o ";
@@ -220,11 +222,11 @@ TEST(DesignCommand, ALauncherThatLosesEachRunOnceIsRetriedFromTheCheckpoint) {
                      "[ -n \"$dir\" ] || { echo 'launcher: no run folder' >&2; exit 99; }\n"
                      "if [ -e \"$dir.lost\" ]; then exec \"$@\"; fi\n"
                      "touch \"$dir.lost\"\n"
-                     "\"$@\" & child=$!\n"
-                     "while [ ! -e \"$dir/checkpoint.h5\" ]; do sleep 0.05; done\n"
-                     "sleep 0.5\n"
-                     "kill -KILL $child\n"
-                     "kill -KILL $$\n");
+                     // SIGKILL on entry to the run's third rename(2), the second frame's run.xdmf, so
+                     // after the first checkpoint landed: the same moment however loaded the machine is
+                     // (a kill timed by polling for checkpoint.h5 missed runs that ended first).
+                     // strace dies of the same signal, so the launcher is lost to signal 9.
+                     "exec strace -f -qq -o /dev/null -e trace=rename -e inject=rename:signal=KILL:when=3 \"$@\"\n");
   const Result f = run_capsim(design + flaky_dir.string() + " --launcher '" + flaky.string() + "'");
   ASSERT_EQ(f.exit_code, 3) << f.output;
   EXPECT_NE(f.output.find("design: run-1 lost (killed by signal 9); starting it again from its checkpoint"),
