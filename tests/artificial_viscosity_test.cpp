@@ -11,6 +11,7 @@
 
 #include <cmath>
 
+#include "sph/fluid_force_term.hpp"
 #include "sph/sph_fluid.hpp"
 #include "test_support.hpp"
 
@@ -32,19 +33,20 @@ PairRun approaching_pair(double h, double r, double c0, double alpha, double b, 
   s.p.add(Kind::Fluid, Vec3(r, 0, 0), m);
   s.finish(h);
   SphFluid sph({h, 900.0, c0, alpha, b, m}, omp_get_max_threads());
-  const ForceContext ctx{s.p, s.vest, s.lists, test::kNoBonds, 0, 0};
+  const ForceContext ctx{s.p, s.vest, s.lists, s.no_bonds, 0, 0};
   const auto force_on_0 = [&](double speed) {
     s.vest[0] = Vec3(speed, 0, 0);  // i = 0 moves toward j = 1
     s.vest[1] = Vec3::Zero();
     s.zero();
     sph.compute_density(ctx);
-    sph.add_fluid_forces(ctx, s.acc);
+    FluidForceTerm term(sph);
+    s.add(term);
     s.acc.reduce(s.p);
     return s.p.force[0];
   };
   const Vec3 visc = force_on_0(w) - force_on_0(0.0);
   const Vec3 d = s.p.position[0] - s.p.position[1];
-  const double g = sph.kernel().gradient_over_r(d.norm());
+  const double g = std::get<LucyKernel>(sph.kernel()).gradient_over_r(d.norm());
   return {-visc.dot(d) / (m * m * g * d.squaredNorm()), s.p.density[0] + s.p.density[1]};
 }
 

@@ -1,9 +1,10 @@
-// Bond breakage (lsm/bond_network.hpp): exactly past the threshold, for good.
+// Bond breakage (particles/bond_network.hpp): exactly past the threshold, for good.
 #include <gtest/gtest.h>
 #include <omp.h>
 
-#include "lsm/bond_forces.hpp"
-#include "lsm/bond_network.hpp"
+#include "forces/bond_loop.hpp"
+#include "lsm/harmonic_bond.hpp"
+#include "particles/bond_network.hpp"
 
 using namespace capsim;
 
@@ -62,8 +63,9 @@ TEST(BondBreaking, ThresholdIsRelativeToEachBondsRestLength) {
   EXPECT_TRUE(b.intact(1));
 }
 
-// The step breaks bonds inside the force pass (lsm/bond_forces.hpp); the
-// separate break_overstretched + add_bond_forces is its reference.
+// The step breaks bonds inside the force pass (forces/bond_loop.hpp with
+// ForceContext::breaking); the separate break_overstretched + the pass without
+// breaking is its reference.
 TEST(BondBreaking, FusedPassMatchesBreakThenForces) {
   const auto build = [](ParticleSystem& p, BondNetwork& b) {
     // A chain of 40 particles, its bonds compressed or stretched by up to 25 %.
@@ -73,7 +75,7 @@ TEST(BondBreaking, FusedPassMatchesBreakThenForces) {
     for (std::uint32_t k = 0; k + 2 < 40; k += 3) b.add(k, k + 2, 2e-6);
     b.finalize(p.shell);
   };
-  const HarmonicBond bond{4.67, 0.0};
+  const HarmonicBond bond{4.67};
   const BondBreakRule rule{1.2, 7, 7e-9};
   ParticleSystem p_ref, p_fused;
   BondNetwork b_ref, b_fused;
@@ -85,13 +87,13 @@ TEST(BondBreaking, FusedPassMatchesBreakThenForces) {
     std::vector<double> stiff(p.size(), 0.0);
     ForceAccumulator acc;
     acc.bind(omp_get_max_threads(), p, stiff);
-    const ForceContext ctx{p, v, none, b, 0, 0};
+    const ForceContext ctx{p, v, none, b, 0, 0, fused ? &rule : nullptr};
     std::size_t broke = 0;
     if (fused)
-      broke = break_and_add_bond_forces(ctx, b, rule, bond, acc);
+      broke = add_bond_forces(ctx, bond, BondDashpot{}, acc);
     else {
       broke = b.break_overstretched(p.position, rule.ratio, rule.step, rule.time);
-      add_bond_forces(ctx, bond, acc);
+      EXPECT_EQ(add_bond_forces(ctx, bond, BondDashpot{}, acc), 0u);
     }
     acc.reduce(p);
     return broke;

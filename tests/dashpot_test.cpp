@@ -6,8 +6,9 @@
 
 #include <cmath>
 
+#include "forces/bond_loop.hpp"
 #include "integrate/velocity_verlet.hpp"
-#include "lsm/bond_forces.hpp"
+#include "lsm/harmonic_bond.hpp"
 #include "test_support.hpp"
 
 using namespace capsim;
@@ -34,12 +35,12 @@ struct Dimer {
     acc.bind(omp_get_max_threads(), p, stiffness);
     acc.track_stiffness = acc.track_energy = true;
   }
-  void forces(const HarmonicBond& bond) {
+  void forces(const BondDashpot& dashpot) {
     std::fill(p.force.begin(), p.force.end(), Vec3::Zero());
     std::fill(stiffness.begin(), stiffness.end(), 0.0);
     acc.potential_energy = 0;
     const ForceContext ctx{p, vest, none, bonds, 0, 0};
-    add_bond_forces(ctx, bond, acc);
+    add_bond_forces(ctx, HarmonicBond{kKb}, dashpot, acc);
     acc.reduce(p);
   }
 };
@@ -51,9 +52,9 @@ struct Dimer {
 TEST(BondDashpot, CoefficientIsTheRatioTimesCriticalDamping) {
   const double critical = 2.0 * std::sqrt(kKb * kMass);
   EXPECT_NEAR(critical, 2.2458e-7, 1e-11);
-  EXPECT_NEAR(HarmonicBond::gamma_for(1.0, kKb, kMass), critical, 1e-15 * critical);
-  EXPECT_NEAR(HarmonicBond::gamma_for(0.3, kKb, kMass), 0.3 * critical, 1e-15 * critical);
-  EXPECT_EQ(HarmonicBond::gamma_for(0.0, kKb, kMass), 0.0);
+  EXPECT_NEAR(BondDashpot::gamma_for(1.0, kKb, kMass), critical, 1e-15 * critical);
+  EXPECT_NEAR(BondDashpot::gamma_for(0.3, kKb, kMass), 0.3 * critical, 1e-15 * critical);
+  EXPECT_EQ(BondDashpot::gamma_for(0.0, kKb, kMass), 0.0);
 }
 
 // At the rest length only the dashpot acts: F_0 = -gamma ((v_0 - v_1) . e) e, F_1 = -F_0;
@@ -64,7 +65,7 @@ TEST(BondDashpot, ForceAlongTheBondFromTheRelativeVelocity) {
   s.bonds = BondNetwork{};
   s.bonds.add(0, 1, (s.p.position[0] - s.p.position[1]).norm());  // exactly at rest
   s.bonds.finalize(s.p.shell);
-  const HarmonicBond bond{kKb, HarmonicBond::gamma_for(0.3, kKb, kMass)};
+  const BondDashpot bond{BondDashpot::gamma_for(0.3, kKb, kMass)};
   s.vest[0] = Vec3(0.1, -0.2, 0.05);
   s.vest[1] = Vec3(-0.3, 0.1, 0.2);
   s.forces(bond);
@@ -82,7 +83,7 @@ TEST(BondDashpot, ForceAlongTheBondFromTheRelativeVelocity) {
   EXPECT_LT(s.p.force[0].norm(), 1e-12 * bond.gamma * 0.2);
   // Off: no force at all.
   s.vest[0] = Vec3(0.1, 0.1, 0.1);
-  s.forces(HarmonicBond{kKb, 0.0});
+  s.forces(BondDashpot{0.0});
   EXPECT_EQ(s.p.force[0], Vec3::Zero());
 }
 
@@ -96,7 +97,7 @@ TEST(BondDashpot, DampedDimerFollowsTheAnalyticalOscillator) {
   const double w = std::sqrt(2 * kKb / (0.5 * kMass)), dt = 0.01 / w, u0 = 0.05 * kR0;
   for (double zeta : {0.2, 1.0}) {
     Dimer s(Vec3(kR0 + u0, 0, 0), kR0);
-    const HarmonicBond bond{kKb, HarmonicBond::gamma_for(zeta, kKb, kMass)};
+    const BondDashpot bond{BondDashpot::gamma_for(zeta, kKb, kMass)};
     s.forces(bond);
     double worst = 0;
     bool crossed = false;

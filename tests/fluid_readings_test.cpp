@@ -8,10 +8,10 @@
 #include <cmath>
 
 #include "kernel_support.hpp"
+#include "kernels/lucy_kernel.hpp"
+#include "kernels/quadric_kernel.hpp"
 #include "scene/scene.hpp"
 #include "simulation/simulation.hpp"
-#include "sph/lucy_kernel.hpp"
-#include "sph/quadric_kernel.hpp"
 #include "test_support.hpp"
 
 using namespace capsim;

@@ -37,6 +37,24 @@ TEST(LammpsExport, FilledSceneNamesTheCouplingAndDensityKernelItDrops) {
   std::filesystem::remove_all(dir);
 }
 
+// A law without a LAMMPS equivalent is refused with the reason its registry entry gives.
+TEST(LammpsExport, RefusesTheBilinearBondAndTheWendlandKernel) {
+  const auto dir = std::filesystem::temp_directory_path() / "capsim-export-refused";
+  const auto refusal = [&](std::vector<std::string> set) {
+    try {
+      export_lammps(test::config_with(test::coarse(set)), dir.string());
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("exported");
+  };
+  EXPECT_NE(refusal({"shell.bond_law=bilinear", "shell.soften_ratio=1.1"}).find("bilinear has no LAMMPS bond style"),
+            std::string::npos);
+  EXPECT_NE(refusal({"fluid.kernel=wendland_c2"}).find("Lucy kernel only"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(dir / "in.capsule"));
+  std::filesystem::remove_all(dir);
+}
+
 TEST(LammpsExport, SceneWithLammpsPhysicsDropsNothing) {
   const auto dir = std::filesystem::temp_directory_path() / "capsim-export-same";
   const LammpsExport e =

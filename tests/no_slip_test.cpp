@@ -34,8 +34,7 @@ struct Interface {
     s.p.density[0] = rho;
     s.p.pressure[0] = pressure;
     s.zero();
-    const ForceContext ctx{s.p, s.vest, s.lists, test::kNoBonds, 0, 0};
-    coupling.add_forces(ctx, s.acc);
+    s.add(coupling);
     s.acc.reduce(s.p);
     EXPECT_LT((s.p.force[0] + s.p.force[1]).norm(), 1e-15 * s.p.force[0].norm() + 1e-300);  // action = reaction
     return s.p.force[0];

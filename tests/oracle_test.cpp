@@ -17,7 +17,12 @@
 // 1e-14 of the scale (the density entering P adds the same relative error
 // times 7). 1e-12 leaves a factor ~100 above that, and is still some ten
 // orders of magnitude below the smallest physical error (a missing or extra
-// pair, a wrong factor, a stale position).
+// pair, a wrong factor, a stale position). One exception to "each operation
+// rounds by 2^-53": near the kernel's edge the gradient's factor (1 - q)^n
+// (Lucy n = 2, Wendland C2 n = 3) amplifies the rounding of q = r/h by
+// n q / (1 - q) (a pair at q = 0.9999 loses four digits in either code), so
+// the oracle's scale of a kernel pair carries that factor
+// (oracle/reference_forces.cpp, edge_conditioning).
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -46,7 +51,26 @@ std::vector<std::string> small_capsule(std::vector<std::string> extra = {}) {
   return o;
 }
 
-const std::vector<ForceTerm> kTerms{kTermSph, kTermCoupling, kTermBonds, kTermShellPlate, kTermWalls, kTermGravity};
+const std::vector<TermBit> kTerms{kTermSph, kTermCoupling, kTermBonds, kTermShellPlate, kTermWalls, kTermGravity};
+
+std::string bit_name(TermBit t) {
+  switch (t) {
+    case kTermSph:
+      return "SPH fluid-fluid";
+    case kTermCoupling:
+      return "fluid-solid coupling";
+    case kTermBonds:
+      return "shell bonds";
+    case kTermShellPlate:
+      return "shell-plate repulsion";
+    case kTermWalls:
+      return "wall repulsion";
+    case kTermGravity:
+      return "gravity";
+    default:
+      return "all terms";
+  }
+}
 
 // What the fast path gives at the current state.
 struct Fast {
@@ -77,7 +101,7 @@ struct Fast {
 Fast evaluate(Simulation& sim) {
   Fast f;
   const ParticleSystem& p = sim.particles();
-  for (ForceTerm t : kTerms) {
+  for (TermBit t : kTerms) {
     f.energy.push_back(sim.potential_energy(t));
     f.force.push_back(p.force);
     f.stiffness.push_back(sim.stiffness());
@@ -102,7 +126,7 @@ oracle::State state_of(const Simulation& sim) {
           sim.upper_plate().z()};
 }
 
-oracle::Term oracle_term(ForceTerm t, const oracle::State& s, const std::vector<double>& rho) {
+oracle::Term oracle_term(TermBit t, const oracle::State& s, const std::vector<double>& rho) {
   const bool fluid = s.particles.fluid.size() > 0;
   switch (t) {
     case kTermSph:
@@ -172,7 +196,7 @@ void expect_matches_oracle(const Simulation& sim, const Fast& fast, const std::s
     EXPECT_NEAR(fast.internal_energy, oracle::fluid_internal_energy(s, rho), kTol * scale) << stage;
   }
   for (std::size_t k = 0; k < kTerms.size(); ++k) {
-    const std::string what = stage + " / " + term_name(kTerms[k]);
+    const std::string what = stage + " / " + bit_name(kTerms[k]);
     const oracle::Term ref = oracle_term(kTerms[k], s, rho);
     const int ref_acted = expect_matches(fast.force[k], fast.stiffness[k], ref, p, tracked, what);
     acted[k] += ref_acted;
@@ -341,7 +365,7 @@ void check_scene(const SceneConfig& config) {
     const Run second = run_stages(config, threads, false);
     // The terms the scene has must act somewhere over the stages: no comparison of zeros with zeros only.
     for (std::size_t k = 0; k < kTerms.size(); ++k) {
-      const ForceTerm t = kTerms[k];
+      const TermBit t = kTerms[k];
       const bool fluid = config.fluid.enabled;
       const bool present = (t == kTermSph || t == kTermCoupling) ? fluid
                            : t == kTermShellPlate                ? config.plates.model == PlateModel::Particles
@@ -349,9 +373,9 @@ void check_scene(const SceneConfig& config) {
                            : t == kTermGravity                   ? config.settle.gravity > 0
                                                                  : true;
       if (present)
-        EXPECT_GT(first.acted[k], 0) << term_name(t) << " acts on no particle in any stage";
+        EXPECT_GT(first.acted[k], 0) << bit_name(t) << " acts on no particle in any stage";
       else
-        EXPECT_EQ(first.acted[k], 0) << term_name(t);
+        EXPECT_EQ(first.acted[k], 0) << bit_name(t);
     }
     ASSERT_EQ(first.results.size(), second.results.size());
     for (std::size_t k = 0; k < first.results.size(); ++k)
@@ -378,6 +402,14 @@ TEST(Oracle, WallsGravityShiftedQuadricFreeSlip) {
 
 // Without virtual particles (Eq. 12 alone at the interface, as LAMMPS runs an exported scene), and the
 // force-driven plate (its contact stiffness enters the stiffness limit).
+// The two laws added through the term registry: the Wendland C2 kernel at a
+// wider support (about 30 fluid neighbours), and bilinear softening bonds,
+// whose falling branch the stretch-to-break stage crosses.
+TEST(Oracle, WendlandKernelBilinearBonds) {
+  check_scene(test::config_with(small_capsule(
+      {"fluid.kernel=wendland_c2", "fluid.support_ratio=2", "shell.bond_law=bilinear", "shell.soften_ratio=1.08"})));
+}
+
 TEST(Oracle, NoVirtualParticlesForceDrive) {
   check_scene(
       test::config_with(small_capsule({"coupling.virtual_particles=false", "plates.drive=force", "plates.layers=2"})));

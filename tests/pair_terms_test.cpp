@@ -6,11 +6,12 @@
 #include <random>
 
 #include "coupling/fluid_solid_coupling.hpp"
-#include "lsm/bond_forces.hpp"
+#include "lsm/bilinear_bond.hpp"
 #include "lsm/harmonic_bond.hpp"
 #include "repulsion/repulsive_pair.hpp"
 #include "repulsion/repulsive_wall.hpp"
 #include "repulsion/shell_plate_repulsion.hpp"
+#include "sph/fluid_force_term.hpp"
 #include "sph/sph_fluid.hpp"
 #include "test_support.hpp"
 
@@ -23,13 +24,46 @@ double central(const std::function<double(double)>& u, double r, double e) { ret
 }  // namespace
 
 TEST(HarmonicBond, ForceIsMinusEnergyGradient) {
-  const HarmonicBond bond{4.67, 0.0};
+  const HarmonicBond bond{4.67};
   const double r0 = 1.07e-6;
   for (double r : {0.8 * r0, 0.99 * r0, 1.1 * r0, 1.3 * r0}) {
     const double fd = -central([&](double x) { return bond.energy(x, r0); }, r, 1e-12);
     EXPECT_NEAR(bond.force_over_r(r, r0) * r, fd, 1e-6 * std::abs(fd) + 1e-15);
   }
   EXPECT_DOUBLE_EQ(bond.energy(2 * r0, r0), 4.67 * r0 * r0);  // U = kb (r - r0)^2, no 1/2
+}
+
+// lsm/bilinear_bond.hpp: force = -dU/dr on every branch, harmonic below r_s,
+// continuous force at r_s and r_b (no jump when the bond breaks), and the
+// work to break kb x_s (x_s + L), the area under the force curve.
+TEST(BilinearBond, ForceIsMinusEnergyGradientAndContinuous) {
+  const double kb = 4.67, r0 = 1.07e-6;
+  const BilinearBond bond{kb, 1.1, 1.3};
+  const HarmonicBond harmonic{kb};
+  const double rs = 1.1 * r0, rb = 1.3 * r0, xs = rs - r0, l = rb - rs;
+  for (double r : {0.8 * r0, 0.99 * r0, 1.05 * r0, 1.15 * r0, 1.2 * r0, 1.29 * r0}) {
+    const double fd = -central([&](double x) { return bond.energy(x, r0); }, r, 1e-13);
+    EXPECT_NEAR(bond.force_over_r(r, r0) * r, fd, 1e-6 * std::abs(fd)) << "r/r0 = " << r / r0;
+  }
+  for (double r : {0.9 * r0, 1.05 * r0}) {
+    EXPECT_EQ(bond.force_over_r(r, r0), harmonic.force_over_r(r, r0));
+    EXPECT_EQ(bond.energy(r, r0), harmonic.energy(r, r0));
+    EXPECT_EQ(bond.stiffness(r, r0), 2 * kb);
+  }
+  const double peak = -2 * kb * xs;  // force (negative: pulling) at r_s
+  EXPECT_NEAR(bond.force_over_r(rs * (1 + 1e-12), r0) * rs, peak, 1e-9 * std::abs(peak));
+  EXPECT_NEAR(bond.force_over_r(rb * (1 - 1e-9), r0) * rb, 0.0, 1e-7 * std::abs(peak));
+  EXPECT_EQ(bond.force_over_r(rb * 1.01, r0), 0.0);
+  EXPECT_NEAR(bond.energy(rb, r0), kb * xs * (xs + l), 1e-12 * kb * xs * xs);
+  // Area under the tension curve from r0 to r_b (trapezoids; exact for piecewise-linear forces).
+  double work = 0;
+  const int n = 20000;
+  for (int k = 0; k < n; ++k) {
+    const double a = r0 + (rb - r0) * k / n, b = r0 + (rb - r0) * (k + 1) / n;
+    work -= 0.5 * (bond.force_over_r(a, r0) * a + bond.force_over_r(b, r0) * b) * (b - a);
+  }
+  EXPECT_NEAR(work, bond.energy(rb, r0), 1e-6 * work);
+  EXPECT_NEAR(bond.stiffness(1.2 * r0, r0), 2 * kb * xs / l, 1e-12 * kb);
 }
 
 TEST(RepulsivePair, ForceIsMinusEnergyGradientForEachExponentPair) {
@@ -108,7 +142,7 @@ test::ManualSystem cluster(unsigned seed, double dl, int n_fluid, int n_shell) {
 // Internal energy of the weakly compressible fluid, sum m e(rho) with
 // de/drho = P/rho^2, e = B (rho^6 / (6 rho0^7) + 1/rho).
 double fluid_energy(test::ManualSystem& s, SphFluid& sph) {
-  ForceContext ctx{s.p, s.vest, s.lists, test::kNoBonds, 0, 0};
+  ForceContext ctx{s.p, s.vest, s.lists, s.no_bonds, 0, 0};
   sph.compute_density(ctx);
   const double b = sph.eos().B(), rho0 = sph.eos().rest_density();
   double e = 0;
@@ -126,10 +160,11 @@ TEST(SphFluid, PressureForceIsMinusGradientOfInternalEnergy) {
   test::ManualSystem s = cluster(7, dl, 12, 0);
   s.finish(h);
   SphFluid sph({h, 900.0, 5.0, 0.0, 0.01, 1e-15}, omp_get_max_threads());
-  ForceContext ctx{s.p, s.vest, s.lists, test::kNoBonds, 0, 0};
+  ForceContext ctx{s.p, s.vest, s.lists, s.no_bonds, 0, 0};
   s.zero();
   sph.compute_density(ctx);
-  sph.add_fluid_forces(ctx, s.acc);
+  FluidForceTerm term(sph);
+  s.add(term);
   s.acc.reduce(s.p);
   const std::vector<Vec3> force = s.p.force;
   Vec3 total = Vec3::Zero();
@@ -156,12 +191,13 @@ TEST(SphFluid, ViscosityConservesMomentumAndDamps) {
   s.finish(h);
   for (auto& v : s.vest) v = Vec3(g(rng), g(rng), g(rng));
   SphFluid sph({h, 900.0, 1.0, 7.0, 0.01, 1e-15}, omp_get_max_threads());
-  ForceContext ctx{s.p, s.vest, s.lists, test::kNoBonds, 0, 0};
+  ForceContext ctx{s.p, s.vest, s.lists, s.no_bonds, 0, 0};
   s.zero();
   // Rest density everywhere: only viscosity acts.
   sph.compute_density(ctx);
   for (auto i = s.p.fluid.begin; i < s.p.fluid.end; ++i) s.p.pressure[i] = 0;
-  sph.add_fluid_forces(ctx, s.acc);
+  FluidForceTerm term(sph);
+  s.add(term);
   s.acc.reduce(s.p);
   Vec3 total = Vec3::Zero();
   double power = 0, scale = 0;
@@ -185,10 +221,10 @@ TEST(FluidSolidCoupling, NewtonsThirdLawAcrossTheInterface) {
   SphFluid sph({h, 900.0, 5.0, 3.0, 0.01, 1e-15}, omp_get_max_threads());
   const RepulsivePair rep(5e-15, 1.1 * dl, 12, 6);
   FluidSolidCoupling coupling(sph, rep, true);
-  ForceContext ctx{s.p, s.vest, s.lists, test::kNoBonds, 0, 0};
+  ForceContext ctx{s.p, s.vest, s.lists, s.no_bonds, 0, 0};
   s.zero();
   sph.compute_density(ctx);
-  coupling.add_forces(ctx, s.acc);
+  s.add(coupling);
   s.acc.reduce(s.p);
   Vec3 total = Vec3::Zero();
   double scale = 0;
@@ -212,8 +248,8 @@ TEST(ShellPlateRepulsion, ForceIsMinusEnergyGradient) {
   auto energy = [&]() {
     s.zero();
     s.lists.build(s.p);
-    ForceContext ctx{s.p, s.vest, s.lists, test::kNoBonds, 0, 0};
-    add_shell_plate_repulsion(ctx, rep, s.acc);
+    ShellPlateRepulsion term(rep);
+    s.add(term);
     s.acc.reduce(s.p);
     return s.acc.potential_energy;
   };

@@ -9,8 +9,8 @@
 #include <sstream>
 
 #include "config/scene_config.hpp"
+#include "kernels/lucy_kernel.hpp"
 #include "repulsion/repulsive_pair.hpp"
-#include "sph/lucy_kernel.hpp"
 #include "sph/tait_eos.hpp"
 #include "test_support.hpp"
 

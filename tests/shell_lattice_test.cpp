@@ -23,8 +23,8 @@
 #include <cstdio>
 #include <map>
 
+#include "forces/bond_loop.hpp"
 #include "forces/force_context.hpp"
-#include "lsm/bond_forces.hpp"
 #include "lsm/harmonic_bond.hpp"
 #include "scene/scene.hpp"
 #include "test_support.hpp"
@@ -76,7 +76,7 @@ TEST(ShellLattice, BulkSiteGivesTheAnalyticalElasticConstants) {
   EXPECT_EQ(nearest, 6);
   EXPECT_EQ(next, 12);
 
-  const HarmonicBond bond{kb, 0.0};
+  const HarmonicBond bond{kb};
   // Strain 1e-7: the bond law is harmonic in r, so the stress is linear in the
   // strain up to O(strain) geometric terms: 1e-6 relative covers them.
   const double e = 1e-7, tol = 1e-6;
@@ -200,7 +200,7 @@ double block_youngs_modulus(int n, double a, double kb, double strain, double* r
   ForceAccumulator acc;
   acc.bind(omp_get_max_threads(), p, stiff);
   const ForceContext ctx{p, v, none, bonds, 0, 0};
-  add_bond_forces(ctx, HarmonicBond{kb, 0.0}, acc);
+  add_bond_forces(ctx, HarmonicBond{kb}, BondDashpot{}, acc);
   acc.reduce(p);
   double grip = 0, worst_free = 0;
   for (const auto& [site, i] : index) {
@@ -262,7 +262,7 @@ TEST(ShellLattice, PlaneWaveSpeedsAreTheLatticeSoundSpeeds) {
     ForceAccumulator acc;
     acc.bind(omp_get_max_threads(), s.particles, stiff);
     const ForceContext ctx{s.particles, v, none, s.bonds, 0, 0};
-    add_bond_forces(ctx, HarmonicBond{kb, 0.0}, acc);
+    add_bond_forces(ctx, HarmonicBond{kb}, BondDashpot{}, acc);
     acc.reduce(s.particles);
     const double omega_sq = -s.particles.force[p][axis] / (m * u0);
     return std::sqrt(omega_sq) / k;

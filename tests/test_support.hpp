@@ -7,8 +7,9 @@
 
 #include "config/scene_config.hpp"
 #include "forces/force_accumulator.hpp"
-#include "lsm/bond_network.hpp"
+#include "forces/force_term.hpp"
 #include "neighbor/neighbor_lists.hpp"
+#include "particles/bond_network.hpp"
 #include "particles/particle_system.hpp"
 
 namespace capsim::test {
@@ -27,8 +28,6 @@ inline std::vector<std::string> coarse(std::vector<std::string> extra = {}) {
   return o;
 }
 
-inline const BondNetwork kNoBonds{};
-
 // Particles placed by hand, with neighbour lists over a box around them.
 struct ManualSystem {
   ParticleSystem p;
@@ -36,6 +35,7 @@ struct ManualSystem {
   ForceAccumulator acc;
   std::vector<double> stiffness;
   std::vector<Vec3> vest;
+  BondNetwork no_bonds;  // the pair terms read none
 
   void finish(double cutoff, double box = 1e-4) {
     p.finish();
@@ -51,6 +51,13 @@ struct ManualSystem {
     acc.bind(omp_get_max_threads(), p, stiffness);
     acc.track_stiffness = true;
     vest = p.velocity;
+  }
+  ForceContext context() { return ForceContext{p, vest, lists, no_bonds, 0, 0}; }
+  // Runs one term's add_forces on this system (no breaking) and returns its report.
+  TermReport add(ForceTerm& term) {
+    TermReport report;
+    term.add_forces(context(), acc, report);
+    return report;
   }
   void zero() {
     std::fill(p.force.begin(), p.force.end(), Vec3::Zero());

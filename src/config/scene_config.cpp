@@ -59,10 +59,16 @@ void read_fluid(KeyReader& r, SceneConfig& c) {
       r.optional_number("fluid.particle_mass", "kg", Range::positive(), "the mass that gives rho0 in the bulk lattice",
                         "Mass of an SPH particle. A larger mass (the paper's Table 1 gives "
                         "2.7e-15 kg) starts the core compressed (DEVIATIONS.md D2).");
-  f.density_kernel = r.choice<DensityKernel>(
-      "fluid.density_kernel", DensityKernel::Lucy, {{"lucy", DensityKernel::Lucy}, {"quadric", DensityKernel::Quadric}},
-      "Kernel of the density sum: Lucy, as the forces, or the quadric kernel of LAMMPS's sph/rhosum "
-      "(forces stay Lucy; for runs compared with LAMMPS).");
+  f.kernel = r.choice<SphKernel>("fluid.kernel", SphKernel::Lucy,
+                                 {{"lucy", SphKernel::Lucy}, {"wendland_c2", SphKernel::WendlandC2}},
+                                 "Smoothing kernel of the SPH forces and the virtual particles: Lucy (the paper's, "
+                                 "as LAMMPS), or Wendland C2 (no pairing instability; for a wider support, "
+                                 "fluid.support_ratio > 1.1).");
+  f.density_kernel = r.choice<SphKernel>(
+      "fluid.density_kernel", f.kernel,
+      {{"lucy", SphKernel::Lucy}, {"wendland_c2", SphKernel::WendlandC2}, {"quadric", SphKernel::Quadric}},
+      "Kernel of the density sum; unset: fluid.kernel. quadric is the kernel of LAMMPS's sph/rhosum (for runs "
+      "compared with LAMMPS; the forces keep fluid.kernel).");
 }
 
 void read_shell(KeyReader& r, SceneConfig& c) {
@@ -81,6 +87,20 @@ void read_shell(KeyReader& r, SceneConfig& c) {
                              "(not in the paper; 0 = undamped as the paper).");
   s.next_nearest_bonds = r.boolean("shell.next_nearest_bonds", true,
                                    "Bond next-nearest (sqrt 2 dL) shell neighbours as well as nearest ones.");
+  s.bond_law = r.choice<BondLaw>(
+      "shell.bond_law", BondLaw::Harmonic, {{"harmonic", BondLaw::Harmonic}, {"bilinear", BondLaw::Bilinear}},
+      "Force law of a bond: harmonic (Eq. 8), or bilinear: harmonic up to soften_ratio x r0, "
+      "then a tension falling linearly to zero at break_ratio x r0 (a softening, tougher "
+      "shell; no force jump when the bond breaks).");
+  s.soften_ratio = r.optional_number("shell.soften_ratio", "1", Range::above(1.0), "unset (needed by bilinear)",
+                                     "Bilinear law: the stretch r / r0 at which a bond starts to soften; "
+                                     "1 < soften_ratio < break_ratio.");
+  if (s.bond_law == BondLaw::Bilinear && !s.soften_ratio)
+    r.inconsistent("shell.soften_ratio", "shell.bond_law", "a value when shell.bond_law = bilinear");
+  if (s.bond_law == BondLaw::Bilinear && !(*s.soften_ratio < s.break_ratio))
+    r.inconsistent("shell.soften_ratio", "shell.break_ratio", "soften_ratio < break_ratio");
+  if (s.bond_law == BondLaw::Harmonic && s.soften_ratio)
+    r.inconsistent("shell.soften_ratio", "shell.bond_law", "no value: only shell.bond_law = bilinear uses it");
 }
 
 void read_repulsion(KeyReader& r, SceneConfig& c) {

@@ -30,19 +30,25 @@ struct LatticeParams {
   double spacing = 1.07e-6;  // m, dL: simple-cubic lattice of shell and fluid sites
 };
 
-// Kernel of the SPH density sum: Lucy (as the forces), or LAMMPS sph/rhosum's quadric.
-enum class DensityKernel { Lucy, Quadric };
+// SPH smoothing kernels (src/kernels/): Lucy and Wendland C2 for forces and
+// density; the quadric kernel of LAMMPS's sph/rhosum for the density only.
+enum class SphKernel { Lucy, WendlandC2, Quadric };
+
+// Force law of a shell bond (src/lsm/): harmonic (paper Eq. 8), or harmonic up
+// to soften_ratio x r0 and then softening linearly to zero force at break_ratio x r0.
+enum class BondLaw { Harmonic, Bilinear };
 
 struct FluidParams {
   bool enabled = true;
-  double rest_density = 900.0;                         // kg/m^3, rho0
-  double sound_speed = 1.1;                            // m/s, c0
-  double dynamic_viscosity = 1e-3;                     // Pa s, mu (kinematic nu = mu / rho0)
-  double support_ratio = 1.1;                          // h / dL, h = Lucy kernel support radius
-  double viscosity_b = 0.01;                           // -, b of Eq. 4
-  std::optional<double> alpha;                         // -, artificial viscosity; default 8 nu / (h c0) (Eq. 5)
-  std::optional<double> particle_mass;                 // kg; default: the mass that gives rho0 in the bulk lattice
-  DensityKernel density_kernel = DensityKernel::Lucy;  // kernel of the density sum (forces: Lucy)
+  double rest_density = 900.0;                 // kg/m^3, rho0
+  double sound_speed = 1.1;                    // m/s, c0
+  double dynamic_viscosity = 1e-3;             // Pa s, mu (kinematic nu = mu / rho0)
+  double support_ratio = 1.1;                  // h / dL, h = Lucy kernel support radius
+  double viscosity_b = 0.01;                   // -, b of Eq. 4
+  std::optional<double> alpha;                 // -, artificial viscosity; default 8 nu / (h c0) (Eq. 5)
+  std::optional<double> particle_mass;         // kg; default: the mass that gives rho0 in the bulk lattice
+  SphKernel kernel = SphKernel::Lucy;          // kernel of the forces (and by default the density)
+  SphKernel density_kernel = SphKernel::Lucy;  // kernel of the density sum
 };
 
 struct ShellParams {
@@ -53,6 +59,8 @@ struct ShellParams {
   double particle_mass = 2.7e-15;         // kg
   bool next_nearest_bonds = true;         // -, bond sqrt(2) dL neighbours too
   double damping_ratio = 0.0;             // -, bond dashpot as a fraction of critical (not in the paper)
+  BondLaw bond_law = BondLaw::Harmonic;   // -, force law of a bond
+  std::optional<double> soften_ratio;     // -, bilinear law: softening starts at soften_ratio * r0
   double kb() const;                      // N/m, resolved spring constant
 };
 

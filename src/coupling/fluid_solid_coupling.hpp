@@ -14,18 +14,67 @@
 //    coupling.virtual_particles = false drops the virtual particles from the
 //    density and from here: Eq. 12 alone, as LAMMPS runs an exported scene.
 // 2. Repulsion, Eq. 12 (see repulsion/repulsive_pair.hpp), for r < sigma.
-#include "forces/force_accumulator.hpp"
-#include "forces/force_context.hpp"
+#include "forces/force_term.hpp"
+#include "forces/pair_loop.hpp"
 #include "repulsion/repulsive_pair.hpp"
 #include "sph/sph_fluid.hpp"
 
 namespace capsim {
 
-class FluidSolidCoupling {
+// Pair evaluator of forces/pair_loop.hpp over the fluid_solid list (owner i
+// fluid, j solid): s = -m^2 (P_i/rho_i^2 + Pi_ij) dW/dr / r for r < h (virtual
+// particles on), plus Eq. 12's force_over_r for r < sigma.
+template <typename Kernel>
+struct CouplingPair {
+  const ParticleSystem& p;
+  const std::vector<Vec3>& v;  // m/s, velocity estimate (solids: their own)
+  const Kernel& w;
+  const ArtificialViscosity& visc;
+  const RepulsivePair& repulsion;
+  double m;             // kg, fluid (and virtual) particle mass
+  double c_sum;         // m/s, 2 c0
+  double h_sq_virtual;  // m^2, h^2 with virtual particles, else 0 (only Eq. 12 acts)
+  double sigma_sq;      // m^2, 0 without repulsion
+  bool no_slip;
+  static constexpr bool kStiffness = true, kEnergy = true, kSkipZero = true;
+
+  struct Owner {
+    Vec3 v;
+    double rho;
+    double p_over_rho_sq;
+  };
+  Owner owner(const ParticleSystem& ps, std::uint32_t i) const {
+    const double rho = ps.density[i];
+    return {v[i], rho, ps.pressure[i] / (rho * rho)};
+  }
+  double cutoff_sq() const { return std::max(h_sq_virtual, sigma_sq); }
+  double pair(const Owner& o, std::uint32_t j, const Vec3& d, double r_sq, PairExtras& out) const {
+    double s = 0;
+    if (r_sq < h_sq_virtual) {
+      const double r = std::sqrt(r_sq);
+      const double pi = no_slip ? visc.pi((o.v - v[j]).dot(d), r_sq, c_sum, 2.0 * o.rho) : 0.0;
+      s -= m * m * (o.p_over_rho_sq + pi) * w.gradient_over_r(r);
+    }
+    if (r_sq < sigma_sq) {
+      const double r = std::sqrt(r_sq);
+      s += repulsion.force_over_r(r);
+      out.stiffness = std::abs(repulsion.stiffness(r));
+      out.energy = repulsion.energy(r);
+    }
+    return s;
+  }
+};
+
+class FluidSolidCoupling final : public ForceTerm {
  public:
   FluidSolidCoupling(const SphFluid& sph, const RepulsivePair& repulsion, bool no_slip)
       : sph_(sph), repulsion_(repulsion), no_slip_(no_slip) {}
-  void add_forces(const ForceContext& ctx, ForceAccumulator& acc) const;
+  const char* name() const override { return "fluid-solid coupling"; }
+  TermBit bit() const override { return kTermCoupling; }
+  Stage stage() const override { return Stage::Repulsion; }
+  void plan_neighbors(NeighborPlan& plan) const override;
+  bool reads_density() const override { return true; }
+  void add_forces(const ForceContext& ctx, ForceAccumulator& acc, TermReport& report) override;
 
  private:
   const SphFluid& sph_;

@@ -1,18 +1,29 @@
 #pragma once
-// Read-only inputs shared by the force terms of one step.
-#include "lsm/bond_network.hpp"
+// What the force terms of one pass read, and the one thing a pass may change:
+// with `breaking` set, overstretched bonds break in the bond pass.
+#include <cstdint>
+
 #include "neighbor/neighbor_lists.hpp"
+#include "particles/bond_network.hpp"
 #include "particles/particle_system.hpp"
 
 namespace capsim {
+
+// When and how bonds break in the step's force pass.
+struct BondBreakRule {
+  double ratio;       // 1, r_max / r0 (shell.break_ratio)
+  std::int64_t step;  // recorded as the break step
+  double time;        // s, recorded as the break time
+};
 
 struct ForceContext {
   ParticleSystem& particles;
   const std::vector<Vec3>& velocity_estimate;  // m/s, v(t+dt) predicted, for viscosity
   const NeighborLists& neighbors;
-  const BondNetwork& bonds;
-  double upper_plate_z;  // m, contact plane of the upper plate now
-  double lower_plate_z;  // m
+  BondNetwork& bonds;
+  double upper_plate_z;                     // m, contact plane of the upper plate now
+  double lower_plate_z;                     // m
+  const BondBreakRule* breaking = nullptr;  // nullptr: no bond breaks in this pass
 };
 
 }  // namespace capsim

@@ -8,6 +8,7 @@
 
 #include "common/error.hpp"
 #include "scene/scene.hpp"
+#include "terms/term_registry.hpp"
 
 namespace capsim {
 namespace {
@@ -120,10 +121,10 @@ std::vector<std::string> dropped_physics(const SceneConfig& c, bool sph) {
     d.push_back(
         "capsim's virtual particles (solids in the fluid's density and pressure, no-slip): LAMMPS couples "
         "fluid and solids by Eq. 12 alone; set coupling.virtual_particles=false for the same physics");
-  if (sph && c.fluid.density_kernel != DensityKernel::Quadric)
-    d.push_back(
-        "the Lucy density sum: LAMMPS's sph/rhosum sums with the quadric kernel, so the exported fluid "
-        "does not start at rest density; set fluid.density_kernel=quadric for the same start");
+  if (sph && c.fluid.density_kernel != SphKernel::Quadric)
+    d.push_back(std::string("the ") + (c.fluid.density_kernel == SphKernel::Lucy ? "Lucy" : "Wendland C2") +
+                " density sum: LAMMPS's sph/rhosum sums with the quadric kernel, so the exported fluid "
+                "does not start at rest density; set fluid.density_kernel=quadric for the same start");
   if (c.integrator.mode == TimestepMode::Adaptive)
     d.push_back("the adaptive timestep: LAMMPS runs the fixed integrator.dt");
   if (c.repulsion.shift_force)
@@ -186,6 +187,9 @@ LammpsExport export_lammps(const SceneConfig& c, const std::string& directory) {
   if (c.plates.model != PlateModel::Particles)
     throw Error("export-lammps: plates.model = wall has no LAMMPS equivalent here; use particles");
   if (c.shell.damping_ratio > 0) throw Error("export-lammps: shell.damping_ratio > 0 has no LAMMPS equivalent here");
+  // The laws chosen by word say themselves whether LAMMPS has them (terms/term_registry.cpp).
+  for (const std::string& why : {lammps_refusal(c.shell.bond_law), lammps_refusal(c.fluid.kernel)})
+    if (!why.empty()) throw Error("export-lammps: " + why);
   std::error_code ec;
   fs::create_directories(directory, ec);
   if (ec) throw Error(directory + ": cannot create (" + ec.message() + ")");

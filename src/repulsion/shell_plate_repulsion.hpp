@@ -1,12 +1,39 @@
 #pragma once
 // Eq. 12 repulsion between shell particles and plate particles (see
-// repulsion/repulsive_pair.hpp for the energy, force and sign convention).
-#include "forces/force_accumulator.hpp"
-#include "forces/force_context.hpp"
+// repulsion/repulsive_pair.hpp for the energy, force and sign convention), as
+// a force term over the shell_plate list.
+#include "forces/force_term.hpp"
+#include "forces/pair_loop.hpp"
 #include "repulsion/repulsive_pair.hpp"
 
 namespace capsim {
 
-void add_shell_plate_repulsion(const ForceContext& ctx, const RepulsivePair& repulsion, ForceAccumulator& acc);
+// Pair evaluator of forces/pair_loop.hpp: Eq. 12 for r < sigma.
+struct RepulsionPair {
+  const RepulsivePair& law;
+  static constexpr bool kStiffness = true, kEnergy = true, kSkipZero = false;
+  struct Owner {};
+  Owner owner(const ParticleSystem&, std::uint32_t) const { return {}; }
+  double cutoff_sq() const { return law.cutoff() * law.cutoff(); }
+  double pair(const Owner&, std::uint32_t, const Vec3&, double r_sq, PairExtras& out) const {
+    const double r = std::sqrt(r_sq);
+    out.stiffness = std::abs(law.stiffness(r));
+    out.energy = law.energy(r);
+    return law.force_over_r(r);
+  }
+};
+
+class ShellPlateRepulsion final : public ForceTerm {
+ public:
+  explicit ShellPlateRepulsion(const RepulsivePair& law) : law_(law) {}
+  const char* name() const override { return "shell-plate repulsion"; }
+  TermBit bit() const override { return kTermShellPlate; }
+  Stage stage() const override { return Stage::Repulsion; }
+  void plan_neighbors(NeighborPlan& plan) const override;
+  void add_forces(const ForceContext& ctx, ForceAccumulator& acc, TermReport& report) override;
+
+ private:
+  RepulsivePair law_;
+};
 
 }  // namespace capsim

@@ -2,8 +2,7 @@
 // Analytic plates: every fluid and shell particle feels the wall law
 // (repulsion/repulsive_wall.hpp) from each plate layer within sigma.
 // Returns the z force the particles exert on each plate (N, +z up).
-#include "forces/force_accumulator.hpp"
-#include "forces/force_context.hpp"
+#include "forces/force_term.hpp"
 #include "repulsion/repulsive_wall.hpp"
 
 namespace capsim {
@@ -16,5 +15,25 @@ struct WallLoads {
 
 WallLoads add_wall_repulsion(const ForceContext& ctx, const RepulsiveWall& wall, int layers, double layer_spacing,
                              ForceAccumulator& acc);
+
+// The analytic plates as a force term; the loads it reports replace the sums over plate particles.
+class WallRepulsion final : public ForceTerm {
+ public:
+  WallRepulsion(const RepulsivePair& law, int layers, double layer_spacing)
+      : wall_(law), layers_(layers), layer_spacing_(layer_spacing) {}
+  const char* name() const override { return "wall repulsion"; }
+  TermBit bit() const override { return kTermWalls; }
+  Stage stage() const override { return Stage::Repulsion; }
+  void add_forces(const ForceContext& ctx, ForceAccumulator& acc, TermReport& report) override {
+    const WallLoads w = add_wall_repulsion(ctx, wall_, layers_, layer_spacing_, acc);
+    report.has_wall_loads = true;
+    report.wall_loads = {w.on_upper, w.on_lower, w.stiffness_upper};
+  }
+
+ private:
+  RepulsiveWall wall_;
+  int layers_;
+  double layer_spacing_;  // m
+};
 
 }  // namespace capsim

@@ -3,11 +3,10 @@
 #include <unordered_map>
 
 #include "common/error.hpp"
+#include "kernels/sph_kernel.hpp"
 #include "scene/overlap_check.hpp"
 #include "scene/scene.hpp"
 #include "scene/scene_size_estimate.hpp"
-#include "sph/lucy_kernel.hpp"
-#include "sph/quadric_kernel.hpp"
 
 namespace capsim {
 namespace {
@@ -109,9 +108,8 @@ double lattice_sum(double spacing, const Kernel& w) {
 
 }  // namespace
 
-double lattice_kernel_sum(double spacing, double support, DensityKernel kernel) {
-  if (kernel == DensityKernel::Quadric) return lattice_sum(spacing, QuadricKernel(support));
-  return lattice_sum(spacing, LucyKernel(support));
+double lattice_kernel_sum(double spacing, double support, SphKernel kernel) {
+  return with_kernel(make_density_kernel(kernel, support), [&](const auto& w) { return lattice_sum(spacing, w); });
 }
 
 Scene build_scene(const SceneConfig& c) {

@@ -1,7 +1,7 @@
 #pragma once
 // A built scene: particles, bonds and the plate geometry, ready to integrate.
 #include "config/scene_config.hpp"
-#include "lsm/bond_network.hpp"
+#include "particles/bond_network.hpp"
 #include "particles/particle_system.hpp"
 
 namespace capsim {
@@ -26,6 +26,6 @@ struct Scene {
 Scene build_scene(const SceneConfig& config);
 
 // Sum of W over a simple-cubic lattice around one site (self included), 1/m^3.
-double lattice_kernel_sum(double spacing, double support, DensityKernel kernel = DensityKernel::Lucy);
+double lattice_kernel_sum(double spacing, double support, SphKernel kernel = SphKernel::Lucy);
 
 }  // namespace capsim

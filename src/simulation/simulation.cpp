@@ -10,9 +10,6 @@
 #include "analysis/release.hpp"
 #include "common/error.hpp"
 #include "integrate/velocity_verlet.hpp"
-#include "lsm/bond_forces.hpp"
-#include "repulsion/shell_plate_repulsion.hpp"
-#include "repulsion/wall_repulsion.hpp"
 
 namespace capsim {
 namespace {
@@ -28,21 +25,12 @@ double body_height(const ParticleSystem& p) {
   return hi - lo;
 }
 
-SphParams sph_params(const SceneConfig& c, double fluid_mass) {
-  return {c.support_radius(),  c.fluid.rest_density, c.fluid.sound_speed,    c.alpha(),
-          c.fluid.viscosity_b, fluid_mass,           c.fluid.density_kernel, c.coupling.virtual_particles};
-}
-
 }  // namespace
 
 Simulation::Simulation(const SceneConfig& config)
     : config_(config),
       scene_(build_scene(config)),
-      repulsion_(config.repulsion.epsilon, config.sigma(), config.repulsion.exponent_a, config.repulsion.exponent_b,
-                 config.repulsion.shift_force),
-      wall_(repulsion_),
-      bond_{config.shell.kb(),
-            HarmonicBond::gamma_for(config.shell.damping_ratio, config.shell.kb(), config.shell.particle_mass)},
+      terms_(build_terms(config, scene_, omp_get_max_threads())),
       plate_(config.plates, scene_.plates.upper_z, config.settle.duration),
       dt_control_(config.integrator.safety, config.integrator.dt_max, config.integrator.dt_min) {
   ParticleSystem& p = scene_.particles;
@@ -53,11 +41,7 @@ Simulation::Simulation(const SceneConfig& config)
   acc_.bind(threads, p, stiffness_);
   acc_.track_stiffness = config.integrator.mode == TimestepMode::Adaptive;
   velocity_estimate_.assign(p.size(), Vec3::Zero());
-  if (p.fluid.size() > 0) {
-    sph_ = std::make_unique<SphFluid>(sph_params(config, scene_.fluid_particle_mass), threads);
-    coupling_ = std::make_unique<FluidSolidCoupling>(*sph_, repulsion_, config.coupling.no_slip);
-    for (auto i = p.fluid.begin; i < p.fluid.end; ++i) p.density[i] = config.fluid.rest_density;
-  }
+  for (auto i = p.fluid.begin; i < p.fluid.end; ++i) p.density[i] = config.fluid.rest_density;
   for (auto i = p.upper_plate.begin; i < p.upper_plate.end; ++i) upper_plate_base_z_.push_back(p.position[i].z());
   compression_start_ = config.settle.duration;
   if (compression_start_ <= 0) {
@@ -72,18 +56,9 @@ Simulation::Simulation(const SceneConfig& config)
 }
 
 NeighborPlan Simulation::neighbor_plan() const {
-  const SceneConfig& c = config_;
   NeighborPlan plan;
-  const bool fluid = scene_.particles.fluid.size() > 0;
-  const bool plate_particles = c.plates.model == PlateModel::Particles;
-  const bool repel = c.repulsion.epsilon > 0;
-  plan.fluid_fluid = fluid;
-  plan.cutoff_ff = c.support_radius();
-  plan.fluid_solid = fluid;  // virtual particles always; repulsion when epsilon > 0
-  plan.cutoff_fs = std::max(c.support_radius(), repel ? c.sigma() : 0.0);
-  plan.shell_plate = plate_particles && repel;
-  plan.cutoff_sp = c.sigma();
-  plan.skin = c.integrator.skin_ratio * c.lattice.spacing;
+  for (const auto& term : terms_.terms) term->plan_neighbors(plan);
+  plan.skin = config_.integrator.skin_ratio * config_.lattice.spacing;
   const double w = scene_.domain_half_width;
   plan.domain_lo = Vec3(-w, -w, scene_.domain_z_lo);
   plan.domain_hi = Vec3(w, w, scene_.domain_z_hi);
@@ -165,11 +140,11 @@ void Simulation::compute_forces(std::uint32_t terms) { compute_forces(terms, nul
 
 std::size_t Simulation::compute_forces(std::uint32_t terms, const BondBreakRule* breaking) {
   ParticleSystem& p = scene_.particles;
-  std::size_t broke = 0;
   std::fill(p.force.begin(), p.force.end(), Vec3::Zero());
   std::fill(stiffness_.begin(), stiffness_.end(), 0.0);
   acc_.potential_energy = 0;
-  ForceContext ctx{p, velocity_estimate_, neighbors_, scene_.bonds, plate_.z(), scene_.plates.lower_z};
+  const ForceContext ctx{p, velocity_estimate_, neighbors_, scene_.bonds, plate_.z(), scene_.plates.lower_z, breaking};
+  auto chosen = [&](const ForceTerm& term) { return (terms & term.bit()) != 0; };
 
   double t = omp_get_wtime();
   auto lap = [&](double& stage) {
@@ -177,50 +152,53 @@ std::size_t Simulation::compute_forces(std::uint32_t terms, const BondBreakRule*
     stage += now - t;
     t = now;
   };
-  if (sph_ && (terms & (kTermSph | kTermCoupling))) sph_->compute_density(ctx);
+  bool density = false;
+  for (const auto& term : terms_.terms) density = density || (chosen(*term) && term->reads_density());
+  if (density) terms_.sph->compute_density(ctx);
   lap(times_.density);
-  if (sph_ && (terms & kTermSph)) sph_->add_fluid_forces(ctx, acc_);
-  lap(times_.sph);
-  if ((terms & kTermBonds) && breaking)
-    broke = break_and_add_bond_forces(ctx, scene_.bonds, *breaking, bond_, acc_);
-  else if (terms & kTermBonds)
-    add_bond_forces(ctx, bond_, acc_);
-  lap(times_.bonds);
-  if (coupling_ && (terms & kTermCoupling)) coupling_->add_forces(ctx, acc_);
-  if (terms & kTermShellPlate) add_shell_plate_repulsion(ctx, repulsion_, acc_);
-  WallLoads walls;
-  const bool analytic = config_.plates.model == PlateModel::Wall;
-  if (analytic && (terms & kTermWalls) && repulsion_.active())
-    walls = add_wall_repulsion(ctx, wall_, config_.plates.layers, config_.lattice.spacing, acc_);
+  TermReport report;
+  for (const auto& term : terms_.terms)
+    if (chosen(*term) && !term->after_reduction()) {
+      term->add_forces(ctx, acc_, report);
+      lap(stage_time(term->stage()));
+    }
   acc_.reduce(p);
   lap(times_.repulsion);
+  for (const auto& term : terms_.terms)
+    if (chosen(*term) && term->after_reduction()) term->add_forces(ctx, acc_, report);
+  loads_ = plate_loads(report);
+  return report.bonds_broken;
+}
 
-  if (config_.settle.gravity > 0 && (terms & kTermGravity))
-    for (auto i = p.fluid.begin; i < p.shell.end; ++i)
-      if (p.active[i]) p.force[i].z() -= p.mass[i] * config_.settle.gravity;
-  loads_ = PlateLoads{};
-  if (analytic) {
-    loads_ = {walls.on_upper, walls.on_lower, walls.stiffness_upper};
-  } else {
-    for (auto i = p.upper_plate.begin; i < p.upper_plate.end; ++i) {
-      loads_.upper += p.force[i].z();
-      loads_.upper_stiffness += stiffness_[i];
-    }
-    for (auto i = p.lower_plate.begin; i < p.lower_plate.end; ++i) loads_.lower += p.force[i].z();
+PlateLoads Simulation::plate_loads(const TermReport& report) const {
+  if (config_.plates.model == PlateModel::Wall) return report.wall_loads;
+  const ParticleSystem& p = scene_.particles;
+  PlateLoads loads;
+  for (auto i = p.upper_plate.begin; i < p.upper_plate.end; ++i) {
+    loads.upper += p.force[i].z();
+    loads.upper_stiffness += stiffness_[i];
   }
-  return broke;
+  for (auto i = p.lower_plate.begin; i < p.lower_plate.end; ++i) loads.lower += p.force[i].z();
+  return loads;
+}
+
+double& Simulation::stage_time(Stage stage) {
+  switch (stage) {
+    case Stage::Sph:
+      return times_.sph;
+    case Stage::Bonds:
+      return times_.bonds;
+    case Stage::Repulsion:
+      break;
+  }
+  return times_.repulsion;
 }
 
 double Simulation::potential_energy(std::uint32_t terms) {
   acc_.track_energy = true;
   compute_forces(terms);
   acc_.track_energy = false;
-  double gravity = 0;
-  const ParticleSystem& p = scene_.particles;
-  if (config_.settle.gravity > 0 && (terms & kTermGravity))
-    for (auto i = p.fluid.begin; i < p.shell.end; ++i)
-      if (p.active[i]) gravity += p.mass[i] * config_.settle.gravity * p.position[i].z();
-  return acc_.potential_energy + gravity;
+  return acc_.potential_energy;
 }
 
 double Simulation::kinetic_energy() const {
@@ -321,15 +299,15 @@ BlowUpReport Simulation::diagnose(std::int64_t i, const std::string& cause) {
   const PlateLoads saved_loads = loads_;
   double worst = -1;
   std::string worst_name = "none";
-  for (ForceTerm term : {kTermSph, kTermCoupling, kTermBonds, kTermShellPlate, kTermWalls, kTermGravity}) {
-    compute_forces(term);
+  for (const auto& term : terms_.terms) {
+    compute_forces(term->bit());
     const double f = p.force[i].norm();
     char part[128];
-    std::snprintf(part, sizeof part, " %s %.3g N;", term_name(term), f);
+    std::snprintf(part, sizeof part, " %s %.3g N;", term->name(), f);
     msg += part;
     if (!(f <= worst)) {
       worst = f;
-      worst_name = term_name(term);
+      worst_name = term->name();
     }
   }
   p.force = saved;

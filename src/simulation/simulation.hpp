@@ -6,30 +6,19 @@
 
 #include "analysis/observables.hpp"
 #include "config/scene_config.hpp"
-#include "coupling/fluid_solid_coupling.hpp"
 #include "forces/force_accumulator.hpp"
+#include "forces/force_term.hpp"
 #include "integrate/timestep_control.hpp"
 #include "integrate/velocity_verlet.hpp"
-#include "lsm/bond_forces.hpp"
-#include "lsm/harmonic_bond.hpp"
 #include "neighbor/neighbor_lists.hpp"
 #include "plates/upper_plate.hpp"
-#include "repulsion/repulsive_pair.hpp"
-#include "repulsion/repulsive_wall.hpp"
 #include "scene/scene.hpp"
 #include "simulation/blow_up.hpp"
-#include "simulation/force_terms.hpp"
 #include "simulation/simulation_state.hpp"
 #include "simulation/stage_times.hpp"
-#include "sph/sph_fluid.hpp"
+#include "terms/term_registry.hpp"
 
 namespace capsim {
-
-struct PlateLoads {
-  double upper = 0;            // N, +z force of the particles on the upper plate
-  double lower = 0;            // N
-  double upper_stiffness = 0;  // N/m
-};
 
 class Simulation {
  public:
@@ -63,7 +52,9 @@ class Simulation {
   const std::vector<double>& stiffness() const { return stiffness_; }
   // m/s per particle, the predicted v(t+dt) the viscous terms read.
   const std::vector<Vec3>& velocity_estimate() const { return velocity_estimate_; }
-  bool has_fluid_solver() const { return sph_ != nullptr; }
+  bool has_fluid_solver() const { return terms_.sph != nullptr; }
+  // The scene's force terms, in evaluation order (terms/term_registry.hpp).
+  const std::vector<std::unique_ptr<ForceTerm>>& terms() const { return terms_.terms; }
   const StageTimes& times() const { return times_; }
   StageTimes& times() { return times_; }
   double time() const { return time_; }
@@ -94,6 +85,9 @@ class Simulation {
   void move_upper_plate_particles();
   // The forces; with `breaking`, overstretched bonds break in the same pass (returns how many).
   std::size_t compute_forces(std::uint32_t terms, const BondBreakRule* breaking);
+  // Loads on the plates after a pass: from an analytic-plate term, or summed over the plate particles.
+  PlateLoads plate_loads(const TermReport& report) const;
+  double& stage_time(Stage stage);  // the StageTimes bucket of a stage
   StabilityLimits stability_limits(const KickScan& scan) const;
   // Speed bound of the blow-up guard now: max_speed, or max_step_travel x dL per step if lower.
   double guard_speed() const;
@@ -106,11 +100,7 @@ class Simulation {
   SceneConfig config_;
   Scene scene_;
   NeighborLists neighbors_;
-  std::unique_ptr<SphFluid> sph_;
-  std::unique_ptr<FluidSolidCoupling> coupling_;
-  RepulsivePair repulsion_;
-  RepulsiveWall wall_;
-  HarmonicBond bond_;
+  SceneTerms terms_;
   UpperPlate plate_;
   TimestepController dt_control_;
   ForceAccumulator acc_;

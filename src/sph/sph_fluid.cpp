@@ -1,21 +1,17 @@
 #include "sph/sph_fluid.hpp"
 
-#include "sph/quadric_kernel.hpp"
-
 namespace capsim {
 
 SphFluid::SphFluid(const SphParams& params, int threads)
     : params_(params),
-      kernel_(params.support),
+      kernel_(make_force_kernel(params.kernel, params.support)),
+      density_kernel_(make_density_kernel(params.density_kernel, params.support)),
       eos_(params.rest_density, params.sound_speed),
       visc_{params.alpha, params.support, params.viscosity_b},
       threads_(threads) {}
 
 void SphFluid::compute_density(const ForceContext& ctx) {
-  if (params_.density_kernel == DensityKernel::Quadric)
-    sum_density(ctx, QuadricKernel(kernel_.support()));
-  else
-    sum_density(ctx, kernel_);
+  with_kernel(density_kernel_, [&](const auto& w) { sum_density(ctx, w); });
 }
 
 template <typename Kernel>
@@ -62,32 +58,6 @@ void SphFluid::sum_density(const ForceContext& ctx, const Kernel& kernel) {
       p.pressure[i] = eos_.pressure(p.density[i]);
     }
   }
-}
-
-void SphFluid::add_fluid_forces(const ForceContext& ctx, ForceAccumulator& acc) const {
-  const ParticleSystem& p = ctx.particles;
-  const PairList& ff = ctx.neighbors.fluid_fluid();
-  const auto& v = ctx.velocity_estimate;
-  const double h_sq = kernel_.support() * kernel_.support();
-  const double m = params_.fluid_mass, c_sum = 2.0 * eos_.sound_speed();
-  acc.for_each_owner(p, p.fluid, [&](std::uint32_t i, ForceAccumulator::ThreadView& t) {
-    const Vec3 xi = p.position[i], vi = v[i];
-    const double pi_i = p.pressure[i] / (p.density[i] * p.density[i]);
-    Vec3 fi = Vec3::Zero();
-    for (std::uint32_t n = ff.begin(i); n < ff.end(i); ++n) {
-      const std::uint32_t j = ff.neighbor[n];
-      const Vec3 d = xi - p.position[j];
-      const double r_sq = d.squaredNorm();
-      if (r_sq >= h_sq) continue;
-      const double g = kernel_.gradient_over_r(std::sqrt(r_sq));
-      const double visc = visc_.pi((vi - v[j]).dot(d), r_sq, c_sum, p.density[i] + p.density[j]);
-      const double pj = p.pressure[j] / (p.density[j] * p.density[j]);
-      const Vec3 f = (-m * m * (pi_i + pj + visc) * g) * d;
-      fi += f;
-      t.force[j] -= f;
-    }
-    t.force[i] += fi;
-  });
 }
 
 }  // namespace capsim

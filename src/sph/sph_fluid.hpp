@@ -1,8 +1,8 @@
 #pragma once
 // The SPH fluid (paper Eqs. 2-6 with LAMMPS semantics): density by summation
 // over fluid neighbours and over solid particles acting as virtual fluid
-// particles, pressure from the Tait EOS, and the fluid-fluid pressure and
-// artificial-viscosity forces:
+// particles, pressure from the Tait EOS; the fluid-fluid pressure and
+// artificial-viscosity forces are the term of sph/fluid_force_term.hpp:
 //   rho_i = sum_j m_j W(r_ij)                                   (self included)
 //   F_i   = -sum_j m_i m_j (P_i/rho_i^2 + P_j/rho_j^2 + Pi_ij) grad_i W(r_ij),  F_j = -F_i
 // grad_i W points from j to i times dW/dr < 0, so positive pressure repels.
@@ -10,21 +10,22 @@
 #include "config/scene_config.hpp"
 #include "forces/force_accumulator.hpp"
 #include "forces/force_context.hpp"
+#include "kernels/sph_kernel.hpp"
 #include "sph/artificial_viscosity.hpp"
-#include "sph/lucy_kernel.hpp"
 #include "sph/tait_eos.hpp"
 
 namespace capsim {
 
 struct SphParams {
-  double support;       // m, h
-  double rest_density;  // kg/m^3
-  double sound_speed;   // m/s
-  double alpha;         // -
-  double viscosity_b;   // -
-  double fluid_mass;    // kg, also the mass of a virtual particle
-  DensityKernel density_kernel = DensityKernel::Lucy;
-  bool virtual_particles = true;  // solids within h count in the density sum
+  double support;                              // m, h
+  double rest_density;                         // kg/m^3
+  double sound_speed;                          // m/s
+  double alpha;                                // -
+  double viscosity_b;                          // -
+  double fluid_mass;                           // kg, also the mass of a virtual particle
+  SphKernel kernel = SphKernel::Lucy;          // forces and virtual particles
+  SphKernel density_kernel = SphKernel::Lucy;  // density sum
+  bool virtual_particles = true;               // solids within h count in the density sum
 };
 
 class SphFluid {
@@ -33,10 +34,9 @@ class SphFluid {
 
   // Writes density and pressure of every active fluid particle.
   void compute_density(const ForceContext& ctx);
-  // Fluid-fluid pressure and viscosity forces.
-  void add_fluid_forces(const ForceContext& ctx, ForceAccumulator& acc) const;
 
-  const LucyKernel& kernel() const { return kernel_; }
+  const ForceKernel& kernel() const { return kernel_; }
+  double support() const { return params_.support; }  // m
   bool virtual_particles() const { return params_.virtual_particles; }
   const TaitEOS& eos() const { return eos_; }
   const ArtificialViscosity& viscosity() const { return visc_; }
@@ -46,7 +46,8 @@ class SphFluid {
   template <typename Kernel>
   void sum_density(const ForceContext& ctx, const Kernel& w);
   SphParams params_;
-  LucyKernel kernel_;
+  ForceKernel kernel_;
+  DensityKernelFn density_kernel_;
   TaitEOS eos_;
   ArtificialViscosity visc_;
   int threads_;

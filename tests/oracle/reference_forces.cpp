@@ -9,7 +9,7 @@ namespace {
 bool is_solid(Kind k) { return k != Kind::Fluid; }
 bool is_plate(Kind k) { return k == Kind::LowerPlate || k == Kind::UpperPlate; }
 
-// Lucy kernel, h the support (sph/lucy_kernel.hpp):
+// Lucy kernel, h the support (kernels/lucy_kernel.hpp):
 //   W = 105 / (16 pi h^3) (1 + 3q) (1 - q)^3,  dW/dr = -315 / (4 pi h^4) q (1 - q)^2,  q = r/h < 1.
 double lucy_w(double r, double h) {
   const double q = r / h;
@@ -21,7 +21,31 @@ double lucy_dw(double r, double h) {
   if (q >= 1) return 0;
   return -315.0 / (4.0 * M_PI * std::pow(h, 4)) * q * std::pow(1 - q, 2);
 }
-// Quadric kernel (sph/quadric_kernel.hpp): W = 3465 / (512 pi h^3) (1 - q^2)^4.
+// Wendland C2 kernel (kernels/wendland_c2_kernel.hpp):
+//   W = 21 / (2 pi h^3) (1 - q)^4 (1 + 4q),  dW/dr = -210 / (pi h^4) q (1 - q)^3.
+double wendland_w(double r, double h) {
+  const double q = r / h;
+  if (q >= 1) return 0;
+  return 21.0 / (2.0 * M_PI * std::pow(h, 3)) * std::pow(1 - q, 4) * (1 + 4 * q);
+}
+double wendland_dw(double r, double h) {
+  const double q = r / h;
+  if (q >= 1) return 0;
+  return -210.0 / (M_PI * std::pow(h, 4)) * q * std::pow(1 - q, 3);
+}
+// dW/dr of the force kernel (fluid.kernel).
+double force_dw(const SceneConfig& c, double r) {
+  const double h = c.support_radius();
+  return c.fluid.kernel == SphKernel::WendlandC2 ? wendland_dw(r, h) : lucy_dw(r, h);
+}
+// How much the rounding of q = r/h is amplified in the gradient's factor
+// (1 - q)^n (Lucy n = 2, Wendland C2 n = 3): 1 + n q / (1 - q). The scale of a
+// kernel pair is multiplied by it (oracle_test.cpp explains the tolerance).
+double edge_conditioning(const SceneConfig& c, double r) {
+  const double q = r / c.support_radius(), n = c.fluid.kernel == SphKernel::WendlandC2 ? 3.0 : 2.0;
+  return 1.0 + n * q / (1.0 - q);
+}
+// Quadric kernel (kernels/quadric_kernel.hpp): W = 3465 / (512 pi h^3) (1 - q^2)^4.
 double quadric_w(double r, double h) {
   const double q = r / h;
   if (q >= 1) return 0;
@@ -29,7 +53,15 @@ double quadric_w(double r, double h) {
 }
 double density_w(const SceneConfig& c, double r) {
   const double h = c.support_radius();
-  return c.fluid.density_kernel == DensityKernel::Quadric ? quadric_w(r, h) : lucy_w(r, h);
+  switch (c.fluid.density_kernel) {
+    case SphKernel::Quadric:
+      return quadric_w(r, h);
+    case SphKernel::WendlandC2:
+      return wendland_w(r, h);
+    case SphKernel::Lucy:
+      break;
+  }
+  return lucy_w(r, h);
 }
 
 double tait_b(const SceneConfig& c) { return c.fluid.sound_speed * c.fluid.sound_speed * c.fluid.rest_density / 7.0; }
@@ -166,12 +198,12 @@ Term sph_fluid(const State& s, const std::vector<double>& rho) {
       const double pi = pressure(c, rho[i]), pj = pressure(c, rho[j]);
       const double mm = p.mass[i] * p.mass[j];
       // F_i = -m_i m_j (P_i/rho_i^2 + P_j/rho_j^2 + Pi_ij) grad_i W,  grad_i W = dW/dr (x_i - x_j)/r
-      const double g = lucy_dw(r, h) / r;
+      const double g = force_dw(c, r) / r;
       const double s_ij = -mm * (pi / (rho[i] * rho[i]) + pj / (rho[j] * rho[j]) + pi_ij) * g;
       // Scale: pressures replaced by |P| + B, the EOS's own scale (P = B (x^7 - 1) cancels near rho0).
       const double scale =
           mm * ((std::abs(pi) + b) / (rho[i] * rho[i]) + (std::abs(pj) + b) / (rho[j] * rho[j]) + std::abs(pi_ij)) *
-          std::abs(g) * r;
+          std::abs(g) * r * edge_conditioning(c, r);
       add_pair(t, i, j, d, s_ij, scale);
     }
   }
@@ -198,14 +230,33 @@ Term coupling(const State& s, const std::vector<double>& rho) {
         // Virtual particle j: F_i = -m_f^2 (P_i/rho_i^2 + Pi_ij) grad_i W, Pi_ij with v_j and rho_j = rho_i.
         const double pi_ij =
             c.coupling.no_slip ? monaghan_pi(c, (s.velocity[i] - s.velocity[j]).dot(d), r_sq, rho[i], rho[i]) : 0.0;
-        const double g = lucy_dw(r, h) / r;
+        const double g = force_dw(c, r) / r;
         add_pair(t, i, j, d, -m * m * (pi / (rho[i] * rho[i]) + pi_ij) * g,
-                 m * m * ((std::abs(pi) + b) / (rho[i] * rho[i]) + std::abs(pi_ij)) * std::abs(g) * r);
+                 m * m * ((std::abs(pi) + b) / (rho[i] * rho[i]) + std::abs(pi_ij)) * std::abs(g) * r *
+                     edge_conditioning(c, r));
       }
       if (repel && r_sq < rep.sigma * rep.sigma) add_repulsion(t, rep, i, j, d, r);
     }
   }
   return t;
+}
+
+// One bond's law (shell.bond_law): force along e = (x_i - x_j)/r (N, < 0 pulls
+// i towards j), |d2U/dr2| (N/m) and U (J).
+struct Spring {
+  double force, stiffness, energy;
+};
+Spring spring(const SceneConfig& c, double r, double r0) {
+  const double kb = c.shell.kb(), x = r - r0;
+  if (c.shell.bond_law == BondLaw::Harmonic) return {-2.0 * kb * x, 2.0 * kb, kb * x * x};
+  // Bilinear (lsm/bilinear_bond.hpp): harmonic to r_s, then a tension falling linearly to 0 at r_b.
+  const double rs = *c.shell.soften_ratio * r0, rb = c.shell.break_ratio * r0;
+  const double xs = rs - r0, slope = 2.0 * kb * xs / (rb - rs);  // N/m, of the falling branch
+  if (r <= rs) return {-2.0 * kb * x, 2.0 * kb, kb * x * x};
+  if (r >= rb) return {0.0, 0.0, kb * xs * xs + 0.5 * 2.0 * kb * xs * (rb - rs)};
+  const double tension = slope * (rb - r);
+  // U = U(r_s) + area of the trapezoid between r_s and r under the tension.
+  return {-tension, slope, kb * xs * xs + 0.5 * (2.0 * kb * xs + tension) * (r - rs)};
 }
 
 Term bonds(const State& s) {
@@ -222,13 +273,13 @@ Term bonds(const State& s) {
     const Vec3 d = p.position[i] - p.position[j];
     const double r = d.norm(), r0 = s.bonds.r0(bi);
     const Vec3 e = d / r;
-    // U = kb (r - r0)^2, F_i = -2 kb (r - r0) e - gamma ((v_i - v_j) . e) e
-    const double spring = -2.0 * kb * (r - r0);
+    const Spring law = spring(c, r, r0);
+    // F_i = law.force e - gamma ((v_i - v_j) . e) e
     const double dashpot = -gamma * (s.velocity[i] - s.velocity[j]).dot(e);
-    add_pair(t, i, j, e, spring + dashpot, std::abs(spring) + std::abs(dashpot));
-    add_stiffness(t, i, j, 2.0 * kb, 2.0 * kb);
-    t.energy += kb * (r - r0) * (r - r0);
-    t.energy_scale += kb * (r - r0) * (r - r0);
+    add_pair(t, i, j, e, law.force + dashpot, std::abs(law.force) + std::abs(dashpot));
+    add_stiffness(t, i, j, law.stiffness, law.stiffness);
+    t.energy += law.energy;
+    t.energy_scale += law.energy;
   }
   return t;
 }

@@ -3,7 +3,7 @@
 // term of capsim written as the plainest O(N^2) serial loop over all particle
 // pairs (or all bonds), with no neighbour list, cell grid, thread, buffer or
 // fusion, and the formulas written out again from the evaluator headers
-// (sph/lucy_kernel.hpp, sph/quadric_kernel.hpp, sph/tait_eos.hpp,
+// (kernels/lucy_kernel.hpp, kernels/quadric_kernel.hpp, sph/tait_eos.hpp,
 // sph/artificial_viscosity.hpp, sph/sph_fluid.hpp, lsm/harmonic_bond.hpp,
 // repulsion/repulsive_pair.hpp, repulsion/repulsive_wall.hpp,
 // repulsion/wall_repulsion.hpp, coupling/fluid_solid_coupling.hpp,
@@ -24,7 +24,7 @@
 
 #include "common/vec3.hpp"
 #include "config/scene_config.hpp"
-#include "lsm/bond_network.hpp"
+#include "particles/bond_network.hpp"
 #include "particles/particle_system.hpp"
 
 namespace capsim::oracle {

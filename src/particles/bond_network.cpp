@@ -1,4 +1,4 @@
-#include "lsm/bond_network.hpp"
+#include "particles/bond_network.hpp"
 
 #include "common/error.hpp"
 

@@ -20,7 +20,7 @@ class BondNetwork {
   // Returns the number that broke now.
   std::size_t break_overstretched(const std::vector<Vec3>& x, double break_ratio, std::int64_t step, double time);
   // The same test for one bond of squared length r_sq (the fused force pass of
-  // lsm/bond_forces.hpp). Safe in parallel over distinct bonds; the caller adds
+  // forces/bond_loop.hpp). Safe in parallel over distinct bonds; the caller adds
   // the number that broke with count_new_breaks.
   bool break_if_overstretched(std::size_t b, double r_sq, double break_ratio_sq, std::int64_t step, double time) {
     if (!(r_sq > break_ratio_sq * r0_[b] * r0_[b])) return false;

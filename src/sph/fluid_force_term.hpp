@@ -1,0 +1,56 @@
+#pragma once
+// SPH fluid-fluid forces (paper Eqs. 3-4 with LAMMPS sph/taitwater semantics):
+//   F_i = -sum_j m^2 (P_i/rho_i^2 + P_j/rho_j^2 + Pi_ij) grad_i W(r_ij),  F_j = -F_i
+// grad_i W = (x_i - x_j) dW/dr / r with dW/dr < 0, so positive pressure repels
+// (s > 0 in the pair loop's convention). Pi_ij: sph/artificial_viscosity.hpp.
+// No stiffness (the fluid's dt limit is the acoustic one) and no energy term
+// (the fluid's internal energy sum m u(rho) is not a pair energy).
+#include "forces/force_term.hpp"
+#include "forces/pair_loop.hpp"
+#include "sph/sph_fluid.hpp"
+
+namespace capsim {
+
+// Pair evaluator of forces/pair_loop.hpp over the fluid_fluid half list.
+template <typename Kernel>
+struct FluidPair {
+  const ParticleSystem& p;
+  const std::vector<Vec3>& v;  // m/s, velocity estimate
+  const Kernel& w;
+  const ArtificialViscosity& visc;
+  double m;      // kg, fluid particle mass
+  double c_sum;  // m/s, c_i + c_j = 2 c0
+  static constexpr bool kStiffness = false, kEnergy = false, kSkipZero = false;
+
+  struct Owner {
+    Vec3 v;
+    double p_over_rho_sq;  // P_i / rho_i^2
+    double rho;
+  };
+  Owner owner(const ParticleSystem& ps, std::uint32_t i) const {
+    return {v[i], ps.pressure[i] / (ps.density[i] * ps.density[i]), ps.density[i]};
+  }
+  double cutoff_sq() const { return w.support() * w.support(); }
+  double pair(const Owner& o, std::uint32_t j, const Vec3& d, double r_sq, PairExtras&) const {
+    const double g = w.gradient_over_r(std::sqrt(r_sq));
+    const double pi_ij = visc.pi((o.v - v[j]).dot(d), r_sq, c_sum, o.rho + p.density[j]);
+    const double pj = p.pressure[j] / (p.density[j] * p.density[j]);
+    return -m * m * (o.p_over_rho_sq + pj + pi_ij) * g;
+  }
+};
+
+class FluidForceTerm final : public ForceTerm {
+ public:
+  explicit FluidForceTerm(const SphFluid& sph) : sph_(sph) {}
+  const char* name() const override { return "SPH fluid-fluid"; }
+  TermBit bit() const override { return kTermSph; }
+  Stage stage() const override { return Stage::Sph; }
+  void plan_neighbors(NeighborPlan& plan) const override;
+  bool reads_density() const override { return true; }
+  void add_forces(const ForceContext& ctx, ForceAccumulator& acc, TermReport& report) override;
+
+ private:
+  const SphFluid& sph_;
+};
+
+}  // namespace capsim
