@@ -87,7 +87,7 @@ endif
 
 REF     := ../reference_data
 SCRIPTS := scripts
-COMMON  := $(SCRIPTS)/capsim_runs.py
+COMMON  := $(SCRIPTS)/capsim_runs.py $(SCRIPTS)/run_folder.py $(SCRIPTS)/tables.py
 REFDATA := $(REF)/paper_values.tsv
 
 GRID := $(foreach kb,1.56 4.67 14,$(foreach r,1.03 1.2 1.27,grid-kb$(kb)-rmax$(r)))

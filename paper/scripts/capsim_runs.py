@@ -1,20 +1,18 @@
-"""Shared helpers of the paper stage: read capsim run files, the paper's
-reference data and the claim tolerances; save figures; call `capsim render`.
+"""Shared helpers of the paper stage: the runs' names, the constants more than one script uses,
+the smoothed force curve, the paper's reference data and the claim tolerances; save figures; call
+`capsim render`. Run folders are read by run_folder.py, tables written by tables.py.
 
 Nothing here computes physics: every number comes from run.h5 /
 summary.json as capsim wrote them (docs/file-format.md), or from the data
 files in reference_data/. Frame selection and display ranges are the only
 choices made here, and they are documented in paper/DEVIATIONS.md (D14, D15, D20-D23).
 """
-import configparser
-import json
 import math
 import os
 import shutil
 import subprocess
 import sys
 
-import h5py
 import numpy as np
 
 # The eleven runs of the paper stage (scenes/NAME.ini -> RUNDIR/NAME/).
@@ -33,137 +31,38 @@ def grid_name(kb, rmax):
 GRID_RUNS = [grid_name(kb, r) for kb in GRID_KB for r in GRID_RMAX]
 ALL_RUNS = ["validation", "empty-shell"] + GRID_RUNS
 
-H5_OBS = "/observables"
-H5_PART = "/particles/capsule"
-SPECIES_FLUID, SPECIES_SHELL = 0, 1
-
 
 def die(msg):
     print("error: " + msg, file=sys.stderr)
     sys.exit(1)
 
 
-# ----------------------------------------------------------------- runs
-class Run:
-    """One capsim run directory (run.h5 + summary.json)."""
+# ------------------------------------------------ shared definitions
+# A release uniformity index (1 - R, D21) below this reads "one-sided", "concentrated at one side"
+# in the paper's words: more one-sided than a uniform hemisphere (DEVIATIONS.md D23).
+ONE_SIDED_BELOW = 0.5
 
-    def __init__(self, rundir, name):
-        self.name = name
-        self.dir = os.path.join(rundir, name)
-        self.h5path = os.path.join(self.dir, "run.h5")
-        sp = os.path.join(self.dir, "summary.json")
-        if not os.path.exists(sp) or not os.path.exists(self.h5path):
-            die("run '%s' is missing (%s); run `make -C paper %s` first"
-                % (name, sp, sp))
-        with open(sp) as f:
-            self.summary = json.load(f)
-        self._obs = None
-        self._frames = None
-        with h5py.File(self.h5path, "r") as f:
-            a = f["/parameters/capsim"].attrs
-            self.attrs = {k: _decode(v) for k, v in a.items()}
-        cp = configparser.ConfigParser(inline_comment_prefixes=("#",))
-        cp.read_string(self.attrs["config"])
-        self.config = cp
-        self.H0 = float(self.attrs["capsule_height_m"])
-
-    # configuration of the run, as resolved by capsim
-    def cfg(self, key, cast=float):
-        sec, k = key.split(".", 1)
-        v = self.config.get(sec, k)
-        return cast(v) if cast is not None else v
-
-    @property
-    def kb(self):
-        return self.cfg("shell.spring_constant")
-
-    @property
-    def rmax(self):
-        return self.cfg("shell.break_ratio")
-
-    @property
-    def filled(self):
-        return self.cfg("fluid.enabled", str).strip().lower() == "true"
-
-    def s(self, key):
-        """summary.json value (None when null)."""
-        return self.summary.get(key)
-
-    # observables: dict name -> (time, value)
-    @property
-    def obs(self):
-        if self._obs is None:
-            self._obs = {}
-            with h5py.File(self.h5path, "r") as f:
-                for name, g in f[H5_OBS].items():
-                    self._obs[name] = (g["time"][:], g["value"][:])
-        return self._obs
-
-    def series(self, name):
-        return self.obs[name][1]
-
-    @property
-    def disp_percent(self):
-        return self.series("displacement_percent")
-
-    @property
-    def force_N(self):
-        return self.series("plate_force")
-
-    # frames
-    @property
-    def frame_times(self):
-        if self._frames is None:
-            with h5py.File(self.h5path, "r") as f:
-                self._frames = f[H5_PART + "/position/time"][:]
-        return self._frames
-
-    @property
-    def n_frames(self):
-        return len(self.frame_times)
-
-    def at_frames(self, name):
-        """An observable interpolated at the frame times (display only)."""
-        t, v = self.obs[name]
-        return np.interp(self.frame_times, t, v)
-
-    @property
-    def frame_disp_percent(self):
-        return self.at_frames("displacement_percent")
-
-    def frame_nearest_disp(self, disp_fraction):
-        d = self.frame_disp_percent
-        return int(np.argmin(np.abs(d - 100.0 * disp_fraction)))
-
-    def frame_at_or_after_disp(self, disp_fraction):
-        d = self.frame_disp_percent
-        idx = np.nonzero(d >= 100.0 * disp_fraction - 1e-9)[0]
-        return int(idx[0]) if len(idx) else self.n_frames - 1
-
-    def frame_field(self, frame, name):
-        with h5py.File(self.h5path, "r") as f:
-            return f[H5_PART + "/" + name + "/value"][frame]
-
-    def label(self):
-        if self.name == "validation":
-            return "validation (kb = %g N/m, r_max = %g r0)" % (self.kb, self.rmax)
-        if self.name == "empty-shell":
-            return "empty shell (kb = %g N/m, r_max = %g r0)" % (self.kb, self.rmax)
-        return "kb = %g N/m, r_max = %g r0" % (self.kb, self.rmax)
+# Half-width of the force average F(d), as a fraction of H0: the raw plate force jumps by tens of
+# per cent from one row to the next as the contact sticks and slips (DEVIATIONS.md D7, D50).
+FORCE_SMOOTH_HALF_WIDTH = 0.01
 
 
-def _decode(v):
-    if isinstance(v, bytes):
-        return v.decode()
-    if isinstance(v, np.ndarray) and v.dtype.kind == "S":
-        return [x.decode() for x in v]
-    if isinstance(v, np.generic):
-        return v.item()
-    return v
-
-
-def load_runs(rundir, names):
-    return {n: Run(rundir, n) for n in names}
+def smoothed_force(disp, force, d, half_width=FORCE_SMOOTH_HALF_WIDTH, require_covered=True):
+    """F(d): the mean plate force over the rows within half_width of each displacement d (all
+    displacements as fractions of H0; D50). NaN where no row is in the window, and with
+    require_covered also where the window reaches past the first or last row of the run."""
+    d = np.atleast_1d(np.asarray(d, dtype=float))
+    order = np.argsort(disp, kind="stable")
+    x, f = np.asarray(disp)[order], np.asarray(force)[order]
+    c = np.concatenate(([0.0], np.cumsum(f)))
+    lo = np.searchsorted(x, d - half_width, side="left")
+    hi = np.searchsorted(x, d + half_width, side="right")
+    out = np.full(d.shape, np.nan)
+    ok = hi > lo
+    if require_covered:
+        ok &= (d - half_width >= x[0] - 1e-12) & (d + half_width <= x[-1] + 1e-12)
+    out[ok] = (c[hi[ok]] - c[lo[ok]]) / (hi[ok] - lo[ok])
+    return out
 
 
 # ------------------------------------------------------ reference data

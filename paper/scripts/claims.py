@@ -13,7 +13,6 @@ Writes OUT.tsv and OUT.json (all claims), or with --only CN prints one
 claim; --runs-of CN prints the runs claim CN needs (for the Makefile).
 A failed claim is a result, not an error: the exit status is 0 either way.
 """
-import json
 import math
 import sys
 
@@ -21,6 +20,8 @@ import numpy as np
 
 import capsim_runs as cr
 import fracture_mode as fm
+import run_folder as rf
+import tables as tb
 
 K = lambda kb, r: cr.grid_name(kb, r)
 KB47 = 4.67
@@ -62,10 +63,9 @@ def c_rupture_disp(runs, name):
 
 def breaking_load(run):
     """(largest force up to the rupture row, force at the rupture row), N; None, None without rupture."""
-    rd = run.s("rupture_displacement")
-    if rd is None:
+    upto = run.rows_up_to_rupture()
+    if upto is None:
         return None, None
-    upto = run.disp_percent <= 100 * rd + 1e-9
     return float(run.force_N[upto].max()), run.s("rupture_force_N")
 
 
@@ -305,7 +305,7 @@ def main():
         if not claims:
             cr.die("unknown claim %s" % a.only)
     need = sorted({n for c in claims for n in NEEDS[c["claim"]][0]})
-    runs = cr.load_runs(a.runs, need)
+    runs = rf.load_runs(a.runs, need)
     res = []
     for c in claims:
         if c["claim"] not in tols:
@@ -320,12 +320,8 @@ def main():
         return
     cols = ["claim", "result", "statement", "paper", "capsim", "difference", "tolerance",
             "deviations", "runs", "note", "source", "tolerance_reason"]
-    with open(a.out + ".tsv", "w") as f:
-        f.write("# " + "\t".join(cols) + "\n")
-        for r in res:
-            f.write("\t".join(str(r[c]).replace("\t", " ") for c in cols) + "\n")
-    with open(a.out + ".json", "w") as f:
-        json.dump({"mode": a.mode, "claims": res}, f, indent=1)
+    tb.write_tsv(a.out + ".tsv", cols, [[r[c] for c in cols] for r in res])
+    tb.write_json(a.out + ".json", {"mode": a.mode, "claims": res})
     npass = sum(r["result"] == "pass" for r in res)
     print("wrote %s.tsv, %s.json: %d of %d claims pass (%s)" % (a.out, a.out, npass, len(res), a.mode))
     for r in res:

@@ -15,21 +15,19 @@ Relative errors against the reference point of the sweep; d_pk as an
 absolute difference in % of H0.
 """
 import argparse
-import configparser
-import json
 import math
 import os
 import shlex
 import subprocess
 
-import h5py
-
 import numpy as np
 
 import capsim_runs as cr
 import convergence_points as cp
+import run_folder as rf
+import tables as tb
 
-SMOOTH = 0.01             # half-width of the force average, fraction of H0
+SMOOTH = cr.FORCE_SMOOTH_HALF_WIDTH
 GRID_STEP = 0.001         # displacement grid of the curve metrics
 FIXED_D = (0.15, 0.30, 0.45)
 METRICS = ("F_pk", "d_pk", "F15", "F30", "F45", "L2_pre", "L2")
@@ -41,28 +39,24 @@ class Point:
     def __init__(self, rundir, name):
         self.name = name
         self.dir = d = os.path.join(rundir, name)
-        with open(os.path.join(d, "summary.json")) as f:
-            self.summary = json.load(f)
-        with open(os.path.join(d, "cost.json")) as f:
-            self.cost = json.load(f)
-        obs = np.genfromtxt(os.path.join(d, "observables.csv"), delimiter=",", names=True)
+        self.summary = rf.read_summary(d)
+        self.cost = rf.read_cost(d)
+        obs = rf.read_observables_csv(d)
         self.status = self.summary["status"]
         self.blew_up = self.status.startswith("failed")
         # A blow-up the run did not stop for (D52): the first row with a
         # speed past integrator.max_speed or a non-finite value ends the run.
-        cfg = configparser.ConfigParser(inline_comment_prefixes=("#",))
-        cfg.read_string(self.config_text())
-        bound = float(cfg.get("integrator", "max_speed"))
-        bad = ~(obs["max_speed_m_per_s"] <= bound) | ~np.isfinite(obs["plate_force_N"])
+        bound = float(rf.parse_config(self.config_text()).get("integrator", "max_speed"))
+        bad = ~(obs[rf.CSV_MAX_SPEED] <= bound) | ~np.isfinite(obs[rf.CSV_PLATE_FORCE])
         rows = len(bad) if not bad.any() else int(np.argmax(bad))
         if rows < len(bad):
             self.blew_up = True
             self.status = "blow-up not stopped by the run (row %d: speed %.3g m/s)" % (
-                rows, obs["max_speed_m_per_s"][rows])
+                rows, obs[rf.CSV_MAX_SPEED][rows])
         rows = max(rows, 1)
-        self.disp = obs["displacement_percent"][:rows] / 100.0
-        self.force = obs["plate_force_N"][:rows]
-        self.rho_dev = obs["max_density_deviation"][:rows]
+        self.disp = obs[rf.CSV_DISPLACEMENT][:rows] / 100.0
+        self.force = obs[rf.CSV_PLATE_FORCE][:rows]
+        self.rho_dev = obs[rf.CSV_MAX_DENSITY_DEVIATION][:rows]
         self.d_end = float(self.disp.max())
         self.d_fb = self.summary.get("first_break_displacement")
         if self.d_fb is not None and self.d_fb > self.d_end:
@@ -72,8 +66,7 @@ class Point:
 
     def config_text(self):
         """The fully resolved scene of the run, as capsim stored it."""
-        with h5py.File(os.path.join(self.dir, "run.h5"), "r") as f:
-            return cr._decode(f["/parameters/capsim"].attrs["config"])
+        return rf.read_h5_attrs(self.dir)["config"]
 
     @property
     def cpu(self):
@@ -88,18 +81,8 @@ class Point:
         return self.summary["steps"]
 
     def smoothed(self, d):
-        """F(d): mean plate force over rows within SMOOTH of each d; NaN
-        where the window is not covered by the run."""
-        d = np.atleast_1d(np.asarray(d, dtype=float))
-        order = np.argsort(self.disp, kind="stable")
-        x, f = self.disp[order], self.force[order]
-        c = np.concatenate(([0.0], np.cumsum(f)))
-        lo = np.searchsorted(x, d - SMOOTH, side="left")
-        hi = np.searchsorted(x, d + SMOOTH, side="right")
-        out = np.full(d.shape, np.nan)
-        ok = (hi > lo) & (d - SMOOTH >= x[0] - 1e-12) & (d + SMOOTH <= x[-1] + 1e-12)
-        out[ok] = (c[hi[ok]] - c[lo[ok]]) / (hi[ok] - lo[ok])
-        return out
+        """F(d) of this run (capsim_runs.smoothed_force); NaN where the window is not covered."""
+        return cr.smoothed_force(self.disp, self.force, d)
 
     def grid(self, d_to):
         return np.arange(SMOOTH, d_to - SMOOTH + 1e-12, GRID_STEP)
@@ -150,7 +133,7 @@ class Study:
         self.sweeps = cp.sweeps(mode)
         self.points, self.missing = {}, []
         for name in cp.runs(mode):
-            if os.path.exists(os.path.join(rundir, name, "cost.json")):
+            if os.path.exists(os.path.join(rundir, name, rf.COST)):
                 self.points[name] = Point(rundir, name)
             else:
                 self.missing.append(name)
@@ -272,14 +255,11 @@ def tsv_rows(study):
 
 
 def write_tsv(study, path):
-    with open(path, "w") as f:
-        f.write("# capsim speed-against-error study, mode %s; window 0-%.0f %% of H0; "
-                "errors against each sweep's reference (docs/convergence.md)\n" % (study.mode, 100 * study.w_end))
-        f.write("# noise floor (base vs perturbed repeats):\t" +
-                "\t".join("%s=%s" % (m, "" if study.noise[m] is None else "%.4g" % study.noise[m]) for m in METRICS) + "\n")
-        f.write("\t".join(TSV_COLS) + "\n")
-        for row in tsv_rows(study):
-            f.write("\t".join(row) + "\n")
+    tb.write_tsv(path, TSV_COLS, tsv_rows(study), commented_header=False, comments=[
+        "capsim speed-against-error study, mode %s; window 0-%.0f %% of H0; "
+        "errors against each sweep's reference (docs/convergence.md)" % (study.mode, 100 * study.w_end),
+        "noise floor (base vs perturbed repeats):\t" +
+        "\t".join("%s=%s" % (m, "" if study.noise[m] is None else "%.4g" % study.noise[m]) for m in METRICS)])
 
 
 def md_lines(study):
@@ -295,9 +275,7 @@ def md_lines(study):
              pct(n["F_pk"]), pts(n["d_pk"]), pct(n["F30"]), pct(n["L2_pre"]), pct(n["L2"])), ""]
     if study.missing:
         L += ["Not run (partial study): %s." % ", ".join(study.missing), ""]
-    L += ["| sweep | value | run | status | CPU s | wall s | steps | particles | max rho dev | F_pk mN | err F_pk | "
-          "d_pk % | err d_pk | err F30 | err L2 pre | err L2 |",
-          "|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    rows = []
     for r in study.rows:
         p, sw = r["point"], r["sweep"]
         v, e = r.get("values", {}), r.get("errors", {})
@@ -305,8 +283,8 @@ def md_lines(study):
         ref_mark = " (ref)" if is_ref else ""
         if r["ref_substitute"] and is_ref:
             ref_mark = " (ref, stand-in)"
-        L.append("| %s | %s%s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
-            sw.key, value_label(sw, r["value"]), ref_mark, r["name"], status_label(p),
+        rows.append([
+            sw.key, value_label(sw, r["value"]) + ref_mark, r["name"], status_label(p),
             "-" if p is None else "%.0f" % p.cpu, "-" if p is None else "%.0f" % p.wall,
             "-" if p is None else p.steps, "-" if p is None else p.particles,
             "-" if p is None else "%.3g" % v["rho_dev"],
@@ -316,8 +294,10 @@ def md_lines(study):
             "-" if is_ref else pts(e.get("d_pk")),
             "-" if is_ref else pct(e.get("F30")),
             "-" if is_ref else pct(e.get("L2_pre")),
-            "-" if is_ref else pct(e.get("L2"))))
-    return L
+            "-" if is_ref else pct(e.get("L2"))])
+    return L + tb.markdown_table(
+        ["sweep", "value", "run", "status", "CPU s", "wall s", "steps", "particles", "max rho dev", "F_pk mN",
+         "err F_pk", "d_pk %", "err d_pk", "err F30", "err L2 pre", "err L2"], rows, ["---"] * 4 + ["---:"] * 12)
 
 
 MARKERS = {"dt": "o", "safety": "s", "dl": "D", "hdl": "^", "c0": "v", "speed": "<", "rep": ">",
@@ -423,8 +403,7 @@ def main():
     check_presets(study, a.capsim)
     cr.ensure_outdir(a.out)
     write_tsv(study, a.out + ".tsv")
-    with open(a.out + ".md", "w") as f:
-        f.write("\n".join(md_lines(study)) + "\n")
+    tb.write_text(a.out + ".md", md_lines(study))
     figure(study, a.out)
     print("wrote %s.tsv, %s.md" % (a.out, a.out))
 

@@ -24,6 +24,7 @@ import sys
 import time
 
 import launch as ln
+import run_folder as rf
 
 
 def sacct_cpu_seconds(job):
@@ -65,8 +66,8 @@ def main():
     cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
     cpu_source = "getrusage of the capsim process"
     if a.launch == "slurm":
-        record = ln.read_json(os.path.join(tmp, ln.RECORD)) or {}
-        s = ln.read_json(os.path.join(tmp, "summary.json")) or {}
+        record = rf.read_json(os.path.join(tmp, ln.RECORD), missing_ok=True) or {}
+        s = rf.read_summary(tmp, missing_ok=True) or {}
         wall = float(s.get("wall_seconds", wall))
         jobs = record.get("jobs", [])
         cpu = sacct_cpu_seconds(jobs[-1]["id"]) if jobs else None
@@ -74,15 +75,13 @@ def main():
         if cpu is None or len(jobs) != 1:
             cpu, cpu_source = wall * a.threads, "wall x threads (no SLURM accounting, or several jobs)"
 
-    summary_path = os.path.join(tmp, "summary.json")
-    if not os.path.exists(summary_path):
+    if not os.path.exists(os.path.join(tmp, rf.SUMMARY)):
         sys.exit("error: %s wrote no summary.json (exit %d)" % (a.out, rc))
-    with open(summary_path) as f:
-        status = json.load(f).get("status", "")
+    status = rf.read_summary(tmp).get("status", "")
     blew_up = status.startswith("failed: blow-up")
     if not (status.startswith("completed") or blew_up):
         sys.exit("error: run %s ended with status '%s' (exit %d); see %s" % (a.out, status, rc, tmp))
-    with open(os.path.join(tmp, "cost.json"), "w") as f:
+    with open(os.path.join(tmp, rf.COST), "w") as f:
         json.dump({"wall_seconds": wall, "cpu_seconds": cpu, "cpu_source": cpu_source, "threads": a.threads,
                    "launch": a.launch, "exit_code": rc, "command": cmd}, f, indent=2)
     shutil.rmtree(a.out, ignore_errors=True)

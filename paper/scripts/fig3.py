@@ -5,13 +5,14 @@ the centre showing the fluid core."""
 import os
 
 import capsim_runs as cr
+import run_folder as rf
 
 
 def main():
     a = cr.common_args(__doc__).parse_args()
     cr.check_render(a.capsim)
     plt = cr.mpl()
-    run = cr.Run(a.runs, "validation")
+    run = rf.Run(a.runs, "validation")
     tmp = os.path.join(os.path.dirname(a.out), "render", "fig3")
     iso = cr.render(a.capsim, run, os.path.join(tmp, "iso.png"), 0, "iso", "type")
     cut = cr.render(a.capsim, run, os.path.join(tmp, "cutaway.png"), 0, "cutaway", "type")

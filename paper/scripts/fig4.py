@@ -5,6 +5,7 @@ of the initial height H0. Reads run.h5 observables and summary.json only."""
 import numpy as np
 
 import capsim_runs as cr
+import run_folder as rf
 
 
 def mark_events(ax, run, color, scale=1e3):
@@ -24,7 +25,7 @@ def main():
     a = cr.common_args(__doc__).parse_args()
     plt = cr.mpl()
     pv = cr.paper_values(a.ref)
-    runs = cr.load_runs(a.runs, ["validation", "empty-shell"])
+    runs = rf.load_runs(a.runs, ["validation", "empty-shell"])
     val, emp = runs["validation"], runs["empty-shell"]
 
     fig, (ax, zx, bx) = plt.subplots(1, 3, figsize=(16, 4.5))

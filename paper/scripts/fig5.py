@@ -7,6 +7,7 @@ import os
 import numpy as np
 
 import capsim_runs as cr
+import run_folder as rf
 import stages
 
 
@@ -14,7 +15,7 @@ def main():
     a = cr.common_args(__doc__).parse_args()
     cr.check_render(a.capsim)
     plt = cr.mpl()
-    run = cr.Run(a.runs, "validation")
+    run = rf.Run(a.runs, "validation")
     frames, d_idx, ruptured = stages.fig5_frames(run)
     tmp = os.path.join(os.path.dirname(a.out), "render", "fig5")
     disp = run.frame_disp_percent

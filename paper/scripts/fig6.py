@@ -9,6 +9,7 @@ import os
 import numpy as np
 
 import capsim_runs as cr
+import run_folder as rf
 import stages
 
 
@@ -16,7 +17,7 @@ def main():
     a = cr.common_args(__doc__).parse_args()
     cr.check_render(a.capsim)
     plt = cr.mpl()
-    run = cr.Run(a.runs, "validation")
+    run = rf.Run(a.runs, "validation")
     st, ruptured = stages.fig6_stages(run)
     frames = list(st.values())
     vals = []
@@ -24,7 +25,7 @@ def main():
         p = run.frame_field(fr, "pressure")
         sp = run.frame_field(fr, "species")
         act = run.frame_field(fr, "active")
-        vals.append(p[(sp == cr.SPECIES_FLUID) & (act > 0)])
+        vals.append(p[(sp == rf.SPECIES_FLUID) & (act > 0)])
     allp = np.concatenate(vals)
     lo, hi = np.percentile(allp, [1.0, 99.0])
     if hi <= lo:

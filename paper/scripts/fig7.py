@@ -5,6 +5,7 @@ two stated breakage points on the kb = 4.67 N/m panel."""
 import numpy as np
 
 import capsim_runs as cr
+import run_folder as rf
 
 COLORS = {1.03: "C3", 1.2: "C0", 1.27: "C2"}
 
@@ -13,7 +14,7 @@ def main():
     a = cr.common_args(__doc__).parse_args()
     plt = cr.mpl()
     pv = cr.paper_values(a.ref)
-    runs = cr.load_runs(a.runs, cr.GRID_RUNS)
+    runs = rf.load_runs(a.runs, cr.GRID_RUNS)
     fig, axs = plt.subplots(1, 3, figsize=(14, 4.3))
     xmax = 0
     for ax, kb, tag in zip(axs, cr.GRID_KB, "abc"):

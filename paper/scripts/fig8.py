@@ -7,6 +7,7 @@ scripts/fracture_mode.py; DEVIATIONS.md D20)."""
 import os
 
 import capsim_runs as cr
+import run_folder as rf
 import fracture_mode as fm
 
 
@@ -14,7 +15,7 @@ def main():
     a = cr.common_args(__doc__).parse_args()
     cr.check_render(a.capsim)
     plt = cr.mpl()
-    runs = cr.load_runs(a.runs, cr.GRID_RUNS)
+    runs = rf.load_runs(a.runs, cr.GRID_RUNS)
     tmp = os.path.join(os.path.dirname(a.out), "render", "fig8")
     fig, axs = plt.subplots(3, 3, figsize=(11, 12))
     k = 0

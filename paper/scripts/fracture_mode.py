@@ -17,9 +17,10 @@ various locations at the same time".
 
 Usage: fracture_mode.py RUN_DIR [...]   (prints one line per run)
 """
-import json
 import os
 import sys
+
+import run_folder as rf
 
 MODE_WORDS = {"intact": "intact", "single_crack": "single crack", "multiple_cracks": "multiple cracks"}
 
@@ -28,8 +29,7 @@ def _summary(run_or_dir):
     if hasattr(run_or_dir, "summary"):
         return run_or_dir.summary, run_or_dir.dir
     d = run_or_dir if os.path.isdir(run_or_dir) else os.path.dirname(run_or_dir)
-    with open(os.path.join(d, "summary.json")) as f:
-        return json.load(f), d
+    return rf.read_summary(d), d
 
 
 def fracture_mode(run_or_dir):

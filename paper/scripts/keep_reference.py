@@ -22,6 +22,7 @@ import subprocess
 from PIL import Image  # Debian python3-pil (matplotlib's own dependency)
 
 import capsim_runs as cr
+import run_folder as rf
 import report
 
 TABLES = ["table1.md", "table1.tsv", "table2.md", "table2.tsv", "claims.tsv", "claims.json"]
@@ -39,7 +40,7 @@ def cpu_seconds(rundir, names):
     """Thread-seconds of the runs (wall time x threads, from summary.json)."""
     total = 0.0
     for n in names:
-        s = cr.Run(rundir, n).summary
+        s = rf.Run(rundir, n).summary
         total += s["wall_seconds"] * s["threads"]
     return total
 

@@ -34,6 +34,8 @@ import subprocess
 import sys
 import time
 
+import run_folder as rf
+
 MODES = ("local", "slurm")
 RECORD = "launch.json"
 # What capsim's exit statuses mean for a rerun: 0 done, 1 numerical failure (a result); 128 + n a signal.
@@ -63,17 +65,9 @@ def capsim_version(capsim):
     return subprocess.run([capsim, "--version"], check=True, capture_output=True, text=True).stdout.strip()
 
 
-def read_json(path):
-    try:
-        with open(path) as f:
-            return json.load(f)
-    except (OSError, ValueError):
-        return None
-
-
 def run_status(out):
     """How the run in OUT ended as its summary.json says ('' if it has none: killed or still starting)."""
-    s = read_json(os.path.join(out, "summary.json"))
+    s = rf.read_summary(out, missing_ok=True)
     return s.get("status", "") if isinstance(s, dict) else ""
 
 
@@ -103,7 +97,7 @@ def memory_estimate_bytes(capsim, scene_args):
 def previous_wall_seconds(candidates):
     """wall_seconds of the first completed run among the folders, None if none."""
     for d in candidates:
-        s = read_json(os.path.join(d, "summary.json"))
+        s = rf.read_summary(d, missing_ok=True)
         if isinstance(s, dict) and str(s.get("status", "")).startswith("completed") and "wall_seconds" in s:
             return float(s["wall_seconds"]), d
     return None, None
@@ -119,7 +113,7 @@ def slurm_request(a, scene_args, previous):
         why = "no completed earlier run: the default %d min" % minutes
     else:
         minutes = int(math.ceil(3 * wall / 60.0 + 5))
-        why = "3 x %.0f s (%s) + 5 min" % (wall, os.path.join(source, "summary.json"))
+        why = "3 x %.0f s (%s) + 5 min" % (wall, os.path.join(source, rf.SUMMARY))
     return {"cpus": a.threads, "mem_mb": mem_mb, "minutes": minutes,
             "why": "memory 1.5 x %.1f MB (capsim check) + 256 MB; time %s" % (est / 1e6, why)}
 
@@ -207,7 +201,7 @@ def launch(mode, capsim, out, threads, scene_args, name=None, previous=None, def
         raise LaunchError("give the scene file (or --defaults) first after --")
     want = {"capsim": a.capsim, "version": capsim_version(a.capsim), "sha256": sha256_of(a.capsim),
             "args": list(scene_args), "threads": a.threads}
-    have = read_json(os.path.join(out, RECORD))
+    have = rf.read_json(os.path.join(out, RECORD), missing_ok=True)
     same = isinstance(have, dict) and all(have.get(k) == v for k, v in want.items())
     record = have if same else dict(want)
     status = run_status(out) if same else ""
@@ -222,7 +216,7 @@ def launch(mode, capsim, out, threads, scene_args, name=None, previous=None, def
             print("launch: %s already finished (%s): not run again" % (out, status), flush=True)
             return done
     resume = same and os.path.exists(os.path.join(out, "checkpoint.h5")) and os.path.exists(
-        os.path.join(out, "run.h5"))
+        os.path.join(out, rf.RUN_H5))
     if resume:
         cmd = [a.capsim, "run", "--restart", out, "--threads", str(a.threads), "--quiet"]
         print("launch: %s was interrupted (%s): continuing from its checkpoint" % (out, status or "no summary"),
@@ -257,7 +251,7 @@ def job_exit(rc, out, started):
     """capsim's exit status from a job's. sbatch --wait gives the job's exit code, but 1 also for a job
     killed by a signal (scancel, time limit, node failure), which is capsim's numerical failure; so 0 and 1
     count only when the run's summary.json, written during this job, says the run ended so."""
-    summary = os.path.join(out, "summary.json")
+    summary = os.path.join(out, rf.SUMMARY)
     fresh = os.path.exists(summary) and os.path.getmtime(summary) >= started - 1
     done = finished_exit(run_status(out)) if fresh else None
     if rc in FINISHED and done != rc:

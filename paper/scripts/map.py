@@ -23,6 +23,8 @@ import shutil
 import sys
 
 import launch as ln
+import run_folder as rf
+import tables as tb
 
 NAME = re.compile(r"^kb([0-9.]+)-rmax([0-9.]+)$")
 MODES = ["intact", "single_crack", "multiple_cracks"]
@@ -67,12 +69,12 @@ def run_point(a, rest):
         rc = ln.launch(a.launch, a.capsim, tmp, a.threads, args, name="map-" + a.run)
     except ln.LaunchError as e:
         sys.exit("map.py: error: point %s: %s" % (a.run, e))
-    if rc not in (0, 1) or not os.path.exists(os.path.join(tmp, "summary.json")):
+    if rc not in (0, 1) or not os.path.exists(os.path.join(tmp, rf.SUMMARY)):
         sys.exit("map.py: error: point %s: exit %d; left in %s (make again continues it from its checkpoint)"
                  % (a.run, rc, tmp))
     shutil.rmtree(out, ignore_errors=True)
     os.rename(tmp, out)
-    s = ln.read_json(os.path.join(out, "summary.json"))
+    s = rf.read_summary(out, missing_ok=True)
     print("map point %s: %s, %.0f s" % (a.run, s.get("status"), s.get("wall_seconds", float("nan"))), flush=True)
 
 
@@ -91,7 +93,7 @@ def plot(a):
     for j, r in enumerate(rms):
         for i, k in enumerate(kbs):
             d = os.path.join(a.rundir, name_of(k, r))
-            s = ln.read_json(os.path.join(d, "summary.json"))
+            s = rf.read_summary(d, missing_ok=True)
             if s is None:
                 sys.exit("map.py: error: %s: no summary.json (make -C paper map runs it)" % d)
             status = s.get("status", "")
@@ -147,11 +149,9 @@ def plot(a):
     os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)
     for e in ("pdf", "png"):
         fig.savefig("%s.%s" % (a.out, e), dpi=130, metadata={"Creator": "capsim paper stage"} if e == "pdf" else None)
-    with open(a.out + ".tsv", "w") as f:
-        f.write("kb_N_per_m\tr_max\tstatus\trupture_force_N\trupture_displacement\tfracture_mode\tcrack_count\t"
-                "release_uniformity_index\tfluid_released_fraction\twall_seconds\n")
-        for row in rows:
-            f.write("\t".join("" if v is None else str(v) for v in row) + "\n")
+    tb.write_tsv(a.out + ".tsv", ["kb_N_per_m", "r_max", "status", "rupture_force_N", "rupture_displacement",
+                                  "fracture_mode", "crack_count", "release_uniformity_index",
+                                  "fluid_released_fraction", "wall_seconds"], rows, commented_header=False)
     print("wrote %s.pdf, %s.png, %s.tsv" % (a.out, a.out, a.out))
 
 

@@ -15,9 +15,9 @@ Per value, NOISE.json holds one of
 usage: noise_floor.py --mode M --base VALUES.json --twins T1.json T2.json --out NOISE.json
 """
 import argparse
-import json
 
 import reference_values as rv
+import tables as tb
 
 
 def is_number(v):
@@ -48,9 +48,7 @@ def main():
     floors = {}
     for name, v in base.items():
         floors[name] = floor_of(v, [t.get(name, "(missing)") for t in twins])
-    with open(a.out, "w") as f:
-        json.dump({"mode": a.mode, "twins": a.twins, "floors": floors}, f, indent=1, sort_keys=True)
-        f.write("\n")
+    tb.write_json(a.out, {"mode": a.mode, "twins": a.twins, "floors": floors}, sort_keys=True, final_newline=True)
     kinds = [("exact", lambda x: x.get("floor") == 0), ("a number's floor", lambda x: x.get("floor", 0) > 0),
              ("unresolved", lambda x: "unresolved" in x)]
     print("wrote %s: %d values, %s" % (a.out, len(floors), ", ".join(

@@ -5,6 +5,7 @@ import json
 import os
 
 import capsim_runs as cr
+import tables as tb
 
 PRESET_FIGS = [("fig4", "Force against displacement, filled and empty (cf. the paper's Fig. 4)."),
                ("fig7", "Force curves of the 3 x 3 grid (cf. the paper's Fig. 7)."),
@@ -41,13 +42,9 @@ def npass(res):
 
 def side_by_side(literal, best, preset):
     by_id = {r["claim"]: r for r in best}
-    L = ["| claim | paper | literal: capsim | literal | %s: capsim | %s |" % (preset, preset),
-         "|---|---|---|---|---|---|"]
-    for r in literal:
-        b = by_id[r["claim"]]
-        L.append("| **%s** %s | %s | %s | %s | %s | %s |" % tuple(map(cr.cell, (
-            r["claim"], r["statement"], r["paper"], r["capsim"], verdict(r), b["capsim"], verdict(b)))))
-    return L
+    rows = [["**%s** %s" % (r["claim"], r["statement"]), r["paper"], r["capsim"], verdict(r),
+             by_id[r["claim"]]["capsim"], verdict(by_id[r["claim"]])] for r in literal]
+    return tb.markdown_table(["claim", "paper", "literal: capsim", "literal", "%s: capsim" % preset, preset], rows)
 
 
 def verdict(r):

@@ -22,14 +22,14 @@ among equals the smallest total error, the sum over C1-C4 of
 
 usage: readings.py --runs RUNDIR --mode full|quick --ref REFDIR --out FIGDIR/readings
 """
-import json
 import os
 
 import numpy as np
 
-
 import capsim_runs as cr
 import claims as cl
+import run_folder as rf
+import tables as tb
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 TABLE = os.path.join(HERE, "..", "readings.tsv")
@@ -67,7 +67,7 @@ def reading(name):
 
 def run_targets(rundir):
     """RUNDIR/readings/READING/NAME/summary.json of every run of the study (for the Makefile)."""
-    return ["%s/readings/%s/%s/summary.json" % (rundir, r["name"], c) for r in readings() for c in r["capsules"]]
+    return ["%s/readings/%s/%s/%s" % (rundir, r["name"], c, rf.SUMMARY) for r in readings() for c in r["capsules"]]
 
 
 def is_preset(name):
@@ -86,9 +86,8 @@ def core_pressure_at_breaking_load(run):
     load, _ = cl.breaking_load(run)
     if load is None:
         return None
-    d, f = run.disp_percent, run.force_N
-    upto = np.nonzero(d <= 100 * run.s("rupture_displacement") + 1e-9)[0]
-    i = upto[np.argmax(f[upto])]
+    upto = run.rows_up_to_rupture()
+    i = upto[np.argmax(run.force_N[upto])]
     return load, float(run.series("mean_fluid_pressure")[i])
 
 
@@ -173,15 +172,15 @@ def reading_runs(rundir, r):
     base = os.path.join(rundir, "readings", r["name"])
     runs = {}
     for name in r["capsules"]:
-        runs[name] = cr.Run(base, name)
+        runs[name] = rf.Run(base, name)
     if "validation" in runs:  # the validation capsule is kb 4.67 / r_max 1.2
         runs.setdefault("grid-kb4.67-rmax1.2", runs["validation"])
     if "empty-shell" not in runs:
-        runs["empty-shell"] = cr.Run(os.path.join(rundir, "readings", r["empty_from"]), "empty-shell")
+        runs["empty-shell"] = rf.Run(os.path.join(rundir, "readings", r["empty_from"]), "empty-shell")
     if r["name"] == "literal":
         for name in cr.GRID_RUNS:
-            if os.path.exists(os.path.join(rundir, name, "summary.json")):
-                runs.setdefault(name, cr.Run(rundir, name))
+            if os.path.exists(os.path.join(rundir, name, rf.SUMMARY)):
+                runs.setdefault(name, rf.Run(rundir, name))
     return runs
 
 
@@ -273,21 +272,17 @@ def write_tables(results, best, claims, a):
     lines = ["# Readings of the paper: every claim under every reading (%s)" % a.mode, "",
              "Rule fixed before the runs: the most claims passed, then the smallest C1-C4 error "
              "(sum of |capsim / paper - 1|). Best: **%s** (%s)." % (best["reading"]["name"], best["reading"]["label"]),
-             "", "| reading | " + " | ".join(ids) + " | passed | C1-C4 error | steps | CPU s |",
-             "|---|" + "---|" * (len(ids) + 4)]
-    for res in results:
-        cells = []
-        for cid in ids:
-            v = res["rows"][cid]["result"]
-            cells.append({"pass": "pass", "FAIL": "FAIL", "not run": "-"}[v])
-        lines.append("| %s | %s | %d | %.2f | %d | %.0f |" % (res["reading"]["name"], " | ".join(cells),
-                                                            res["passed"], res["error"], res["steps"], res["cpu_s"]))
-    lines += ["", "## C1-C4 under each reading", "",
-              "| reading | C1 rupture % (paper 45) | C2 breaking load (paper 0.54 mN) | C3 rupture % (paper 54) | "
-              "C4 breaking load (paper 1.46 mN) |", "|---|---|---|---|---|"]
-    for res in results:
-        lines.append("| %s | %s |" % (res["reading"]["name"], " | ".join(
-            res["rows"][c]["capsim"] for c in ("C1", "C2", "C3", "C4"))))
+             ""]
+    shown = {"pass": "pass", "FAIL": "FAIL", "not run": "-"}
+    lines += tb.markdown_table(["reading"] + ids + ["passed", "C1-C4 error", "steps", "CPU s"], [
+        [res["reading"]["name"]] + [shown[res["rows"][cid]["result"]] for cid in ids] +
+        ["%d" % res["passed"], "%.2f" % res["error"], "%d" % res["steps"], "%.0f" % res["cpu_s"]]
+        for res in results])
+    lines += ["", "## C1-C4 under each reading", ""]
+    lines += tb.markdown_table(["reading", "C1 rupture % (paper 45)", "C2 breaking load (paper 0.54 mN)",
+                                "C3 rupture % (paper 54)", "C4 breaking load (paper 1.46 mN)"], [
+        [res["reading"]["name"]] + [res["rows"][c]["capsim"] for c in ("C1", "C2", "C3", "C4")]
+        for res in results])
     lines += ["", "## What no reading reaches", ""]
     for cid in ids:
         if any(res["rows"][cid]["result"] == "pass" for res in results):
@@ -312,19 +307,16 @@ def write_tables(results, best, claims, a):
     for res in results:
         r = res["reading"]
         lines.append("- `%s`: %s; `%s`" % (r["name"], r["label"], " ".join(r["sets"]) or "(defaults)"))
-    with open(a.out + ".md", "w") as f:
-        f.write("\n".join(lines) + "\n")
-    with open(a.out + ".tsv", "w") as f:
-        f.write("# reading\t" + "\t".join(ids) + "\tpassed\tc1_c4_error\tsteps\tcpu_s\n")
-        for res in results:
-            f.write("%s\t%s\t%d\t%.4f\t%d\t%.1f\n" % (res["reading"]["name"], "\t".join(
-                res["rows"][c]["result"] for c in ids), res["passed"], res["error"], res["steps"], res["cpu_s"]))
-    with open(a.out + ".json", "w") as f:
-        json.dump({"mode": a.mode, "best": best["reading"]["name"], "readings": [
-            {"reading": res["reading"]["name"], "passed": res["passed"], "c1_c4_error": res["error"],
-             "steps": res["steps"], "cpu_s": res["cpu_s"],
-             "claims": {c: {k: v for k, v in res["rows"][c].items() if k != "metric"} for c in ids}}
-            for res in results]}, f, indent=1)
+    tb.write_text(a.out + ".md", lines)
+    tb.write_tsv(a.out + ".tsv", ["reading"] + ids + ["passed", "c1_c4_error", "steps", "cpu_s"], [
+        [res["reading"]["name"]] + [res["rows"][c]["result"] for c in ids] +
+        ["%d" % res["passed"], "%.4f" % res["error"], "%d" % res["steps"], "%.1f" % res["cpu_s"]]
+        for res in results])
+    tb.write_json(a.out + ".json", {"mode": a.mode, "best": best["reading"]["name"], "readings": [
+        {"reading": res["reading"]["name"], "passed": res["passed"], "c1_c4_error": res["error"],
+         "steps": res["steps"], "cpu_s": res["cpu_s"],
+         "claims": {c: {k: v for k, v in res["rows"][c].items() if k != "metric"} for c in ids}}
+        for res in results]})
 
 
 if __name__ == "__main__":

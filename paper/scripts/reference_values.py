@@ -16,6 +16,7 @@ import json
 import os
 
 import capsim_runs as cr
+import tables as tb
 
 
 def parse_cell(text):
@@ -92,9 +93,7 @@ def main():
     p.add_argument("--out", required=True)
     a = p.parse_args()
     values = collect(a.figdir, a.preset)
-    with open(a.out, "w") as f:
-        json.dump({"mode": a.mode, "values": values}, f, indent=1, sort_keys=True)
-        f.write("\n")
+    tb.write_json(a.out, {"mode": a.mode, "values": values}, sort_keys=True, final_newline=True)
     print("wrote %s: %d values" % (a.out, len(values)))
 
 

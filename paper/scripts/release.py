@@ -12,10 +12,10 @@ run that released fluid. All values are the solver's (summary.json,
 import numpy as np
 
 import capsim_runs as cr
+import run_folder as rf
 
 COLORS = {1.56: "tab:blue", 4.67: "tab:green", 14.0: "tab:red"}
 STYLES = {1.03: "-", 1.2: "--", 1.27: ":"}
-ONE_SIDED_BELOW = 0.5  # a uniform hemisphere (D23)
 
 
 def uniformity_series(run):
@@ -34,7 +34,7 @@ def histogram(run):
 def main():
     a = cr.common_args(__doc__).parse_args()
     plt = cr.mpl()
-    runs = cr.load_runs(a.runs, cr.GRID_RUNS)
+    runs = rf.load_runs(a.runs, cr.GRID_RUNS)
     for r in runs.values():
         if "release_uniformity_index" not in r.summary:
             cr.die("%s/summary.json has no release analysis; run `make -C paper%s analyze`"
@@ -63,7 +63,7 @@ def main():
     ax_u.set_ylabel("uniformity index 1 - R")
     ax_u.set_ylim(-0.02, 1.02)
     ax_u.set_xlim(ax_f.get_xlim())
-    ax_u.axhline(ONE_SIDED_BELOW, color="0.5", lw=0.8, ls="--")
+    ax_u.axhline(cr.ONE_SIDED_BELOW, color="0.5", lw=0.8, ls="--")
     ax_u.set_title("(b) uniformity, fluid out so far")
     names = cr.GRID_RUNS
     vals = [runs[n].s("release_uniformity_index") for n in names]
@@ -72,7 +72,7 @@ def main():
     for k, (n, v) in enumerate(zip(names, vals)):
         ax_b.text(k, (v or 0) + 0.02, "-" if v is None else "%.2f\n(%d)" % (v, runs[n].s("release_exits")),
                   ha="center", fontsize=6.5)
-    ax_b.axhline(ONE_SIDED_BELOW, color="0.5", lw=0.8, ls="--")
+    ax_b.axhline(cr.ONE_SIDED_BELOW, color="0.5", lw=0.8, ls="--")
     ax_b.set_xticks(x)
     ax_b.set_xticklabels(["%g / %g" % (runs[n].kb, runs[n].rmax) for n in names], fontsize=7, rotation=60)
     ax_b.set_xlabel("kb (N/m) / r_max (r0); -: none released")

@@ -20,6 +20,8 @@ import markdown  # Debian python3-markdown
 import capsim_runs as cr
 import fracture_mode as fm
 import preset_report as pr
+import run_folder as rf
+import tables as tb
 
 
 def sh(cmd):
@@ -128,8 +130,6 @@ FIG_CAPTIONS = {
                "Rules: D21-D23.",
 }
 
-ONE_SIDED_BELOW = 0.5  # uniformity index of a uniform hemisphere (D23)
-
 
 def fracture_release_section(runs):
     """The solver's fracture modes and release uniformity of the grid against the paper's words (D23)."""
@@ -139,9 +139,8 @@ def fracture_release_section(runs):
          "side of the capsule\"; with several \"the liquid was released from multiple points distributed "
          "around the capsule\". Rule (D23): one gash = `single_crack`, several places = `multiple_cracks` "
          "(the solver's `fracture_mode`, D20); released at one side = uniformity index 1 - R below 0.5 (a "
-         "uniform hemisphere), from multiple points around = 0.5 or more (D21).", "",
-         "| kb (N/m) | r_max (r0) | fracture mode (cracks) | paper | release uniformity (exits) | paper |",
-         "|---|---|---|---|---|---|"]
+         "uniform hemisphere), from multiple points around = 0.5 or more (D21).", ""]
+    rows = []
     words = {1.56: ("several places", "multiple points around"), 14.0: ("single gash", "one side")}
     for kb in cr.GRID_KB:
         for rmax in cr.GRID_RMAX:
@@ -152,24 +151,25 @@ def fracture_release_section(runs):
             if u is None:
                 rel = "undefined: %d exits, <= 1 %% out" % n if n else "none released"
             else:
-                rel = "%.2f, %s (%d)" % (u, "one side" if u < ONE_SIDED_BELOW else "spread", n)
+                rel = "%.2f, %s (%d)" % (u, "one side" if u < cr.ONE_SIDED_BELOW else "spread", n)
             w = words.get(kb, ("not stated", "not stated"))
-            L.append("| %g | %g | %s (%d) | %s | %s | %s |" % (kb, rmax, m["mode"], m["cracks"], w[0], rel, w[1]))
-    return L
+            rows.append(["%g" % kb, "%g" % rmax, "%s (%d)" % (m["mode"], m["cracks"]), w[0], rel, w[1]])
+    return L + tb.markdown_table(["kb (N/m)", "r_max (r0)", "fracture mode (cracks)", "paper",
+                                  "release uniformity (exits)", "paper"], rows)
 
 
 def runs_section(runs, mode, rundir):
-    lines = ["| run | particles (fluid + shell + plate) | steps | threads | wall time | status |",
-             "|---|---|---|---|---|---|"]
+    rows = []
     tot = 0.0
     for n in cr.ALL_RUNS:
         r = runs[n]
         p = r.s("particles")
         w = r.s("wall_seconds")
         tot += w
-        lines.append("| %s | %d + %d + %d | %d | %d | %.0f s | %s |" % (
-            n, p["fluid"], p["shell"], p["plate"], r.s("steps"), r.s("threads"), w,
-            cr.cell(r.s("status"))))
+        rows.append([n, "%d + %d + %d" % (p["fluid"], p["shell"], p["plate"]), "%d" % r.s("steps"),
+                     "%d" % r.s("threads"), "%.0f s" % w, r.s("status")])
+    lines = tb.markdown_table(["run", "particles (fluid + shell + plate)", "steps", "threads", "wall time",
+                               "status"], rows)
     a, b = runs["validation"].summary, runs["grid-kb4.67-rmax1.2"].summary
     keys = ("peak_force_N", "displacement_at_peak", "first_break_displacement", "bonds_broken",
             "fluid_released_fraction", "steps")
@@ -295,13 +295,10 @@ def build_md(a, res, runs, pv):
              "(`reference_data/claims.tsv`), checked by `paper/scripts/claims.py` (how: D16). "
              "Displacements are in % of the initial height H0 = 31 um.")
     L.append("")
-    L.append("| claim | paper | capsim | difference | tolerance | result | deviations |")
-    L.append("|---|---|---|---|---|---|---|")
-    for r in res:
-        capsim = r["capsim"] + ((" -- " + r["note"]) if r["note"] else "")
-        L.append("| **%s** %s | %s | %s | %s | %s | %s | %s |" % tuple(map(cr.cell, (
-            r["claim"], r["statement"], r["paper"], capsim, r["difference"], r["tolerance"],
-            "pass" if r["result"] == "pass" else "**FAIL**", r["deviations"]))))
+    rows = [["**%s** %s" % (r["claim"], r["statement"]), r["paper"],
+             r["capsim"] + ((" -- " + r["note"]) if r["note"] else ""), r["difference"], r["tolerance"],
+             "pass" if r["result"] == "pass" else "**FAIL**", r["deviations"]] for r in res]
+    L += tb.markdown_table(["claim", "paper", "capsim", "difference", "tolerance", "result", "deviations"], rows)
     L.append("")
     L.append("Sources and tolerance reasons:")
     L.append("")
@@ -338,7 +335,7 @@ def build_md(a, res, runs, pv):
     L.append("")
     L.append("### Runs of the preset %s" % a.preset)
     L.append("")
-    L += runs_section(cr.load_runs(a.preset_runs, cr.ALL_RUNS), a.mode, a.preset_runs)
+    L += runs_section(rf.load_runs(a.preset_runs, cr.ALL_RUNS), a.mode, a.preset_runs)
     L.append("")
     L.append("## Machine and software")
     L.append("")
@@ -391,7 +388,7 @@ def main():
     if cj["mode"] != a.mode:
         cr.die("%s/claims.json is for mode %s, not %s" % (a.figdir, cj["mode"], a.mode))
     res = cj["claims"]
-    runs = cr.load_runs(a.runs, cr.ALL_RUNS)
+    runs = rf.load_runs(a.runs, cr.ALL_RUNS)
     lines = build_md(a, res, runs, pv)
     with open(a.out + ".md", "w") as f:
         f.write("\n".join(lines))

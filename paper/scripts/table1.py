@@ -7,6 +7,8 @@ reason. Writes OUT.md and OUT.tsv."""
 import re
 
 import capsim_runs as cr
+import run_folder as rf
+import tables as tb
 
 
 def deviation_titles(path):
@@ -101,28 +103,23 @@ def main():
     a = cr.common_args(__doc__).parse_args()
     cr.ensure_outdir(a.out)
     pv = cr.paper_values(a.ref)
-    run = cr.Run(a.runs, "validation")
+    run = rf.Run(a.runs, "validation")
     dev = deviation_titles("DEVIATIONS.md")
     rs = rows(run, pv, a.mode)
     for r in rs:
         for i in filter(None, r[4].split(",")):
             if i not in dev:
                 cr.die("table1: %s cited but not in DEVIATIONS.md" % i)
-    with open(a.out + ".tsv", "w") as f:
-        f.write("# parameter\tpaper\tcapsim\tdiffers\tdeviations\treason\n")
-        for n, p, u, same, ids, note in rs:
-            f.write("\t".join([n, p, u, "no" if same else "yes", ids, note]) + "\n")
-    with open(a.out + ".md", "w") as f:
-        f.write("| parameter | paper (Table 1 / text) | capsim (validation run) | differs | deviation: reason |\n")
-        f.write("|---|---|---|---|---|\n")
-        for n, p, u, same, ids, note in rs:
-            refs = "; ".join("%s (%s)" % (i, dev[i]) for i in filter(None, ids.split(",")))
-            reason = ": ".join(filter(None, [refs, note]))
-            f.write("| %s | %s | %s | %s | %s |\n"
-                    % tuple(map(cr.cell, (n, p, u, "same" if same else "**differs**", reason))))
-        f.write("\nValues from `%s/validation/run.h5` (`/parameters/capsim`) and its `summary.json`; "
-                "paper values from `reference_data/paper_values.tsv`; reasons from "
-                "`paper/DEVIATIONS.md`.\n" % a.runs)
+    tb.write_tsv(a.out + ".tsv", ["parameter", "paper", "capsim", "differs", "deviations", "reason"],
+                 [[n, p, u, "no" if same else "yes", ids, note] for n, p, u, same, ids, note in rs])
+    md = []
+    for n, p, u, same, ids, note in rs:
+        refs = "; ".join("%s (%s)" % (i, dev[i]) for i in filter(None, ids.split(",")))
+        md.append([n, p, u, "same" if same else "**differs**", ": ".join(filter(None, [refs, note]))])
+    tb.write_text(a.out + ".md", tb.markdown_table(
+        ["parameter", "paper (Table 1 / text)", "capsim (validation run)", "differs", "deviation: reason"], md) + [
+        "", "Values from `%s/validation/run.h5` (`/parameters/capsim`) and its `summary.json`; "
+        "paper values from `reference_data/paper_values.tsv`; reasons from `paper/DEVIATIONS.md`." % a.runs])
     print("wrote %s.md, %s.tsv" % (a.out, a.out))
 
 
