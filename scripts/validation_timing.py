@@ -16,13 +16,16 @@ difference of the curves up to the earlier rupture, relative to the
 reference's force range there.
 """
 import argparse
-import csv
-import json
 import os
 import subprocess
 import sys
 
 import numpy as np
+
+# The paper stage's run-folder reader and force smoother (paper/scripts/run_folder.py, capsim_runs.py).
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "paper", "scripts"))
+import capsim_runs as cr  # noqa: E402
+import run_folder as rf  # noqa: E402
 
 SCENE = os.path.join(os.path.dirname(__file__), "..", "paper", "scenes", "validation.ini")
 VARIANTS = {
@@ -34,30 +37,25 @@ VARIANTS = {
 
 def run(capsim, name, threads, out, end, reuse=False):
     d = os.path.join(out, name)
-    done = os.path.exists(os.path.join(d, "summary.json"))
+    done = os.path.exists(os.path.join(d, rf.SUMMARY))
     sets = ["run.end_displacement=%g" % end, "output.frame_interval=1e-3"] + VARIANTS[name]
     cmd = [capsim, "run", SCENE, "-o", d, "--threads", str(threads), "--quiet", "--overwrite"]
     for s in sets:
         cmd += ["--set", s]
     if not (reuse and done):
         subprocess.run(cmd, check=True)
-    with open(os.path.join(d, "summary.json")) as f:
-        summary = json.load(f)
-    with open(os.path.join(d, "observables.csv")) as f:
-        rows = list(csv.DictReader(f))
-    disp = np.array([float(r["displacement_percent"]) for r in rows]) / 100
-    force = np.array([float(r["plate_force_N"]) for r in rows])
-    return summary, disp, force
+    obs = rf.read_observables_csv(d)
+    return rf.read_summary(d), obs[rf.CSV_DISPLACEMENT] / 100, obs[rf.CSV_PLATE_FORCE]
 
 
 def at(disp, force, x):
     return float(np.interp(x, disp, force))
 
 
-def smoothed(disp, force, grid, window=0.02):
-    """Mean plate force within +-window/2 of each grid displacement: the
-    particle plate's force is stick-slip noisy (D7), single rows are not a curve."""
-    return np.array([force[np.abs(disp - g) <= window / 2].mean() for g in grid])
+def smoothed(disp, force, grid):
+    """Mean plate force within +-1 % of H0 of each grid displacement (the paper stage's F(d), D50):
+    the particle plate's force is stick-slip noisy (D7), single rows are not a curve."""
+    return cr.smoothed_force(disp, force, grid, require_covered=False)
 
 
 def peak_force(summary, disp, force):
