@@ -168,7 +168,7 @@ def _ranks(x):
 
 def c_pressure_rises(runs):
     r = runs["validation"]
-    d, p = r.disp_percent, r.series("mean_fluid_pressure")
+    d, p = r.disp_percent, r.series(rf.MEAN_FLUID_PRESSURE)
     rd = r.s("rupture_displacement")
     sel = d <= (100 * rd if rd is not None else d.max())
     rho = float(np.corrcoef(_ranks(d[sel]), _ranks(p[sel]))[0, 1])
@@ -179,7 +179,7 @@ def c_pressure_rises(runs):
 
 def c_pressure_falls(runs):
     r = runs["validation"]
-    p = r.series("mean_fluid_pressure")
+    p = r.series(rf.MEAN_FLUID_PRESSURE)
     rd = r.s("rupture_displacement")
     i = int(np.argmax(p))
     drop = 1.0 - p[-1] / p[i] if p[i] > 0 else 0.0

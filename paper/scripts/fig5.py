@@ -19,7 +19,7 @@ def main():
     frames, d_idx, ruptured = stages.fig5_frames(run)
     tmp = os.path.join(os.path.dirname(a.out), "render", "fig5")
     disp = run.frame_disp_percent
-    force = run.at_frames("plate_force")
+    force = run.at_frames(rf.PLATE_FORCE)
     n = len(frames)
     extent = 1.7 * run.cfg("capsule.outer_diameter")   # one scale for all panels
     fig, axs = plt.subplots(1, n, figsize=(3.2 * n, 3.9))

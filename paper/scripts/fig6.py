@@ -33,7 +33,7 @@ def main():
     rng = "%.6g:%.6g" % (lo, hi)
     tmp = os.path.join(os.path.dirname(a.out), "render", "fig6")
     disp = run.frame_disp_percent
-    pm = run.at_frames("mean_fluid_pressure")
+    pm = run.at_frames(rf.MEAN_FLUID_PRESSURE)
     extent = 1.3 * run.cfg("capsule.outer_diameter")   # one scale for all panels
     fig, axs = plt.subplots(1, 4, figsize=(16, 3.9))
     for k, (ax, (what, fr)) in enumerate(zip(axs, st.items())):

@@ -88,7 +88,7 @@ def core_pressure_at_breaking_load(run):
         return None
     upto = run.rows_up_to_rupture()
     i = upto[np.argmax(run.force_N[upto])]
-    return load, float(run.series("mean_fluid_pressure")[i])
+    return load, float(run.series(rf.MEAN_FLUID_PRESSURE)[i])
 
 
 def pressure_reason(results, cid, paper_force):

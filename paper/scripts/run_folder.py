@@ -25,6 +25,7 @@ SPECIES_FLUID, SPECIES_SHELL = 0, 1    # /particles/capsule/species values
 # Observables as /observables names them (run.h5) ...
 DISPLACEMENT = "displacement_percent"  # plate travel since contact, % of H0
 PLATE_FORCE = "plate_force"            # N
+MEAN_FLUID_PRESSURE = "mean_fluid_pressure"  # Pa, of the fluid still inside the shell
 # ... and as observables.csv's header names them (units in the name).
 CSV_DISPLACEMENT = "displacement_percent"
 CSV_PLATE_FORCE = "plate_force_N"

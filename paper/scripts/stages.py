@@ -19,6 +19,8 @@ observables written by capsim (nothing recomputed):
 """
 import numpy as np
 
+import run_folder as rf
+
 
 def fracture_frame(run):
     rd = run.s("rupture_displacement")
@@ -29,7 +31,7 @@ def fracture_frame(run):
 
 def fig6_stages(run):
     d_idx, ruptured = fracture_frame(run)
-    p = run.at_frames("mean_fluid_pressure")
+    p = run.at_frames(rf.MEAN_FLUID_PRESSURE)
     c_idx = int(np.argmax(p[: d_idx + 1]))
     disp = run.frame_disp_percent
     target = 0.5 * disp[c_idx]
