@@ -89,8 +89,12 @@ set_tests_properties(paper_quick PROPERTIES TIMEOUT 1500 FIXTURES_SETUP paper_qu
 add_test(NAME paper_compare_quick COMMAND make -s -C ${PROJECT_SOURCE_DIR}/paper QUICK=1 CAPSIM=$<TARGET_FILE:capsim> compare)
 set_tests_properties(paper_compare_quick PROPERTIES TIMEOUT 300 FIXTURES_REQUIRED paper_quick_stage LABELS "paper;slow")
 
-# The compare script itself on made-up values: it must report a move beyond the floor and a category change.
-add_test(NAME compare_script COMMAND /usr/bin/python3 -B ${CMAKE_CURRENT_SOURCE_DIR}/compare_script_test.py)
+# The paper stage's scripts on made-up inputs, one unittest run of tests/paper_scripts/*_test.py: the
+# run-folder reader, the force smoother and the table writer; noise_floor.py and compare.py (a move beyond
+# the floor and a category change are reported); the speed-against-error study's metrics on synthetic
+# runs, and the presets against their study points (capsim check).
+add_test(NAME paper_scripts COMMAND /usr/bin/python3 -B ${CMAKE_CURRENT_SOURCE_DIR}/paper_scripts_test.py
+                                    $<TARGET_FILE:capsim>)
 
 # The readings study end to end at the reduced resolution, on its three cheapest readings (the whole
 # study, QUICK, is 13 CPU minutes: make -C paper QUICK=1 readings; ARTIFACT.md).
@@ -101,10 +105,6 @@ set_tests_properties(paper_readings_quick PROPERTIES TIMEOUT 1200 DEPENDS paper_
 
 # The best-reading preset's scene files (paper/scenes/PRESET/) against the literal scenes + paper/readings.tsv.
 add_test(NAME preset_scenes COMMAND make -s -C ${PROJECT_SOURCE_DIR}/paper check-preset)
-
-# The speed-against-error study's metrics on synthetic runs, and the presets against their study points.
-add_test(NAME convergence_metrics COMMAND /usr/bin/python3 -B ${CMAKE_CURRENT_SOURCE_DIR}/convergence_metrics_test.py
-                                          $<TARGET_FILE:capsim>)
 
 # Issue 12: the table of bad inputs (tests/bad_input/cases.tsv), each with its exit status and message.
 add_test(NAME bad_input COMMAND /usr/bin/python3 -B ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_test.py $<TARGET_FILE:capsim>)
