@@ -31,7 +31,8 @@ END_DISP = {"quick": 0.35, "full": 0.5}
 OUTPUT_SETS = {"output.observable_interval": 2.5e-7, "output.frame_interval": 1.0}
 
 # A relative change far below any physical effect: how far do two runs that
-# differ only by rounding drift apart (noise floor, D53)?
+# differ only by rounding drift apart (noise floor, D53)? Also the noise twins'
+# change of the paper stage (noise_twin.py, D61).
 NOISE_REL = 1e-12
 PLATE_SPEED = 0.1         # m/s, validation.ini
 

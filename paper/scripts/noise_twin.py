@@ -14,8 +14,8 @@ import re
 import sys
 
 import capsim_runs as cr
+from convergence_points import NOISE_REL  # the same relative change as the study's noise repeats (D53)
 
-NOISE_REL = 1e-12
 TWINS = {"mass": ("shell", "particle_mass"), "epsilon": ("repulsion", "epsilon")}
 HERE = os.path.dirname(os.path.abspath(__file__))
 
