@@ -9,6 +9,7 @@ import os
 import numpy as np
 
 import capsim_runs as cr
+import run_folder as rf
 import stages
 
 
@@ -16,7 +17,7 @@ def main():
     a = cr.common_args(__doc__).parse_args()
     cr.check_render(a.capsim)
     plt = cr.mpl()
-    run = cr.Run(a.runs, "validation")
+    run = rf.Run(a.runs, "validation")
     st, ruptured = stages.fig6_stages(run)
     frames = list(st.values())
     vals = []
@@ -24,7 +25,7 @@ def main():
         p = run.frame_field(fr, "pressure")
         sp = run.frame_field(fr, "species")
         act = run.frame_field(fr, "active")
-        vals.append(p[(sp == cr.SPECIES_FLUID) & (act > 0)])
+        vals.append(p[(sp == rf.SPECIES_FLUID) & (act > 0)])
     allp = np.concatenate(vals)
     lo, hi = np.percentile(allp, [1.0, 99.0])
     if hi <= lo:
@@ -32,7 +33,7 @@ def main():
     rng = "%.6g:%.6g" % (lo, hi)
     tmp = os.path.join(os.path.dirname(a.out), "render", "fig6")
     disp = run.frame_disp_percent
-    pm = run.at_frames("mean_fluid_pressure")
+    pm = run.at_frames(rf.MEAN_FLUID_PRESSURE)
     extent = 1.3 * run.cfg("capsule.outer_diameter")   # one scale for all panels
     fig, axs = plt.subplots(1, 4, figsize=(16, 3.9))
     for k, (ax, (what, fr)) in enumerate(zip(axs, st.items())):
