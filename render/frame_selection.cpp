@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "analysis/observable_columns.hpp"
 #include "common/error.hpp"
 
 namespace capsim::render {
@@ -65,7 +66,8 @@ std::size_t frame_at_displacement(double target, const std::vector<double>& disp
       best = i;
   }
   if (best == displacement.size())
-    throw Error("--displacement: the run file has no /observables/displacement_percent to select a frame by");
+    throw Error("--displacement: the run file has no " + run_file_observable_path(kDisplacementPercentColumn) +
+                " to select a frame by");
   // Beyond the run's range by more than the spacing of its frames: the nearest frame would mislead.
   double lo = displacement[best], hi = lo, gap = 0.0, prev = std::nan("");
   for (double d : displacement) {

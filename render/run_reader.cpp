@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <limits>
 
+#include "analysis/observable_columns.hpp"
 #include "common/error.hpp"
 #include "io/run_file_layout.hpp"
 
@@ -129,7 +130,7 @@ void RunReader::read_metadata() {
 
 void RunReader::read_displacements() {
   displacement_.assign(info_.frames, std::nan(""));
-  const std::string base = std::string(layout::kObservables) + "/displacement_percent";
+  const std::string base = run_file_observable_path(kDisplacementPercentColumn);
   if (!h5::exists(file_.id(), base + "/value") || !h5::exists(file_.id(), base + "/step")) return;
   h5::Handle step = h5::open_dataset(file_.id(), base + "/step");
   h5::Handle value = h5::open_dataset(file_.id(), base + "/value");

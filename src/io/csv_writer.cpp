@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "analysis/observable_columns.hpp"
 #include "common/error.hpp"
 #include "io/durable_file.hpp"
 
@@ -12,10 +13,12 @@ namespace capsim {
 
 namespace {
 
-const char* kHeader =
-    "step,time_s,dt_s,plate_gap_m,displacement_percent,plate_force_N,lower_plate_force_N,broken_bonds,"
-    "mean_fluid_pressure_Pa,fluid_released_fraction,max_density_deviation,kinetic_energy_J,max_speed_m_per_s,"
-    "release_resultant_length";
+// "step,time_s,dt_s,...": the columns of analysis/observable_columns.hpp with their units.
+std::string observables_csv_header() {
+  std::string header;
+  for (const ObservableColumn* c : kObservableColumns) header += (header.empty() ? "" : ",") + csv_column_name(*c);
+  return header;
+}
 
 std::size_t count_fields(const std::string& line) { return 1 + std::count(line.begin(), line.end(), ','); }
 
@@ -25,9 +28,10 @@ void truncate_observables_csv(const std::string& path, std::int64_t last_step) {
   std::ifstream in(path);
   if (!in) throw Error(path + ": cannot read (restart needs the run's observables.csv)");
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (text.rfind(std::string(kHeader) + "\n", 0) != 0) throw Error(path + ": not a capsim observables.csv");
-  const std::size_t fields = count_fields(kHeader);
-  std::string kept = std::string(kHeader) + "\n";
+  const std::string header = observables_csv_header();
+  if (text.rfind(header + "\n", 0) != 0) throw Error(path + ": not a capsim observables.csv");
+  const std::size_t fields = count_fields(header);
+  std::string kept = header + "\n";
   std::size_t at = kept.size();
   while (at < text.size()) {
     const std::size_t nl = text.find('\n', at);
@@ -45,7 +49,7 @@ void truncate_observables_csv(const std::string& path, std::int64_t last_step) {
 ObservablesCsv::ObservablesCsv(const std::string& path, bool append)
     : path_(path), file_(std::fopen(path.c_str(), append ? "a" : "w")) {
   if (!file_) throw IoError(os_failure(path_, "cannot open for writing"));
-  if (!append) std::fprintf(file_, "%s\n", kHeader);
+  if (!append) std::fprintf(file_, "%s\n", observables_csv_header().c_str());
   flush();
 }
 
@@ -59,11 +63,9 @@ ObservablesCsv::~ObservablesCsv() {
 }
 
 void ObservablesCsv::write(const Observables& o) {
-  std::fprintf(file_, "%lld,%.9e,%.6e,%.9e,%.6f,%.9e,%.9e,%lld,%.6e,%.6e,%.6e,%.6e,%.6e,%.6e\n",
-               static_cast<long long>(o.step), o.time, o.dt, o.plate_gap, 100.0 * o.displacement, o.plate_force,
-               o.lower_plate_force, static_cast<long long>(o.broken_bonds), o.mean_fluid_pressure,
-               o.fluid_released_fraction, o.max_density_deviation, o.kinetic_energy, o.max_speed,
-               o.release_resultant_length);
+  std::string row;
+  for (const ObservableColumn* c : kObservableColumns) row += (row.empty() ? "" : ",") + csv_cell(*c, o);
+  std::fprintf(file_, "%s\n", row.c_str());
   flush();
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdlib>
 
+#include "analysis/observable_columns.hpp"
 #include "capsim/version.hpp"
 #include "common/error.hpp"
 #include "io/durable_file.hpp"
@@ -55,40 +56,6 @@ std::vector<double> copy_element(hid_t old_file, const std::string& path, Elemen
   h5::append_rows(e.time.id(), H5T_NATIVE_DOUBLE, keep, times.data());
   h5::append_rows(e.value.id(), e.type, keep, values.data());
   return times;
-}
-
-struct ObservableSpec {
-  const char* name;
-  const char* unit;
-};
-const ObservableSpec kObservableSpecs[] = {
-    {"plate_force", "N"},
-    {"lower_plate_force", "N"},
-    {"plate_gap", "m"},
-    {"displacement_percent", "0.01"},
-    {"broken_bonds", "1"},
-    {"mean_fluid_pressure", "Pa"},
-    {"fluid_released_fraction", "1"},
-    {"max_density_deviation", "1"},
-    {"kinetic_energy", "J"},
-    {"max_speed", "m s-1"},
-    {"dt", "s"},
-    {"release_resultant_length", "1"},
-};
-
-std::vector<double> observable_values(const Observables& o) {
-  return {o.plate_force,
-          o.lower_plate_force,
-          o.plate_gap,
-          100.0 * o.displacement,
-          double(o.broken_bonds),
-          o.mean_fluid_pressure,
-          o.fluid_released_fraction,
-          o.max_density_deviation,
-          o.kinetic_energy,
-          o.max_speed,
-          o.dt,
-          o.release_resultant_length};
 }
 
 void write_parameters(hid_t group, const Simulation& sim, const RunMetadata& meta) {
@@ -172,9 +139,9 @@ RunFileWriter::RunFileWriter(const std::string& path, const Simulation& sim, con
   create_fluid_exits(f, n);
 
   h5::Handle obs = h5::create_group(f, layout::kObservables);
-  for (const auto& spec : kObservableSpecs)
-    observables_.emplace_back(spec.name, make_element(f, std::string(layout::kObservables) + "/" + spec.name,
-                                                      H5T_NATIVE_DOUBLE, {}, spec.unit));
+  for (const ObservableColumn* c : kObservableColumns)
+    if (c->in_run_file)
+      observables_.emplace_back(c, make_element(f, run_file_observable_path(*c), H5T_NATIVE_DOUBLE, {}, c->unit));
   parameters_ = h5::create_group(f, layout::kParameters);
   write_parameters(parameters_.id(), sim, meta);
   flush();
@@ -230,9 +197,10 @@ void RunFileWriter::write_frame(const Simulation& sim) {
 }
 
 void RunFileWriter::write_observables(const Observables& o) {
-  const std::vector<double> values = observable_values(o);
-  for (std::size_t k = 0; k < observables_.size(); ++k)
-    append_element(observables_[k].second, o.step, o.time, H5T_NATIVE_DOUBLE, &values[k]);
+  for (auto& [column, e] : observables_) {
+    const double value = column->value(o);
+    append_element(e, o.step, o.time, H5T_NATIVE_DOUBLE, &value);
+  }
 }
 
 std::vector<double> RunFileWriter::copy_history(const std::string& old_path, std::int64_t last_step) {
@@ -242,8 +210,7 @@ std::vector<double> RunFileWriter::copy_history(const std::string& old_path, std
     std::vector<double> times = copy_element(old.id(), name, e, last_step);
     if (name == layout::kPosition) frame_times = std::move(times);
   }
-  for (auto& [name, e] : observables_)
-    copy_element(old.id(), std::string(layout::kObservables) + "/" + name, e, last_step);
+  for (auto& [column, e] : observables_) copy_element(old.id(), run_file_observable_path(*column), e, last_step);
   frames_ = static_cast<long>(frame_times.size());
   flush();
   return frame_times;

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/observable_columns.hpp"
 #include "analysis/observables.hpp"
 #include "analysis/release_exits.hpp"
 #include "io/hdf5_file.hpp"
@@ -78,7 +79,7 @@ class RunFileWriter {
   std::vector<LastGood> last_good_;  // at most one
   h5::Handle file_;
   std::vector<std::pair<std::string, Element>> particle_elements_;
-  std::vector<std::pair<std::string, Element>> observables_;
+  std::vector<std::pair<const ObservableColumn*, Element>> observables_;  // the columns of run.h5
   h5::Handle break_step_, break_time_, parameters_;
   h5::Handle exit_step_, exit_time_, exit_offset_;
   long frames_ = 0;

@@ -1,5 +1,6 @@
 #include "io/run_record_reader.hpp"
 
+#include "analysis/observable_columns.hpp"
 #include "common/error.hpp"
 #include "config/scene_config.hpp"
 #include "io/hdf5_file.hpp"
@@ -87,13 +88,14 @@ void read_bonds(hid_t file, RunRecord& r) {
 }
 
 void read_observables(hid_t file, RunRecord& r) {
-  const std::string obs = layout::kObservables;
+  const std::string displacement = run_file_observable_path(kDisplacementPercentColumn);
   ObservableSeries& s = r.observables;
-  s.step = read_all<std::int64_t>(file, obs + "/displacement_percent/step", H5T_NATIVE_INT64);
-  s.time = read_all<double>(file, obs + "/displacement_percent/time", H5T_NATIVE_DOUBLE);
-  s.displacement = read_all<double>(file, obs + "/displacement_percent/value", H5T_NATIVE_DOUBLE);
+  s.step = read_all<std::int64_t>(file, displacement + "/step", H5T_NATIVE_INT64);
+  s.time = read_all<double>(file, displacement + "/time", H5T_NATIVE_DOUBLE);
+  s.displacement = read_all<double>(file, displacement + "/value", H5T_NATIVE_DOUBLE);
   for (double& d : s.displacement) d /= 100.0;
-  s.released = read_all<double>(file, obs + "/fluid_released_fraction/value", H5T_NATIVE_DOUBLE);
+  s.released =
+      read_all<double>(file, run_file_observable_path(kFluidReleasedFractionColumn) + "/value", H5T_NATIVE_DOUBLE);
   if (s.released.size() != s.time.size()) throw Error("run.h5: observables of different lengths");
 }
 
