@@ -7,10 +7,12 @@
 #include <string>
 #include <vector>
 
+#include "particles/particle_system.hpp"
+
 namespace capsim::render {
 
-// Values of /particles/capsule/species (docs/file-format.md).
-enum class Species : std::int8_t { Fluid = 0, Shell = 1, LowerPlate = 2, UpperPlate = 3 };
+// Values of /particles/capsule/species: the solver's particle kinds.
+using Species = capsim::Kind;
 
 struct RunInfo {
   std::string path;

@@ -74,7 +74,7 @@ void write_parameters(hid_t group, const Simulation& sim, const RunMetadata& met
   h5::set_attribute(group, "lattice_spacing_m", sim.config().lattice.spacing);
   h5::set_attribute(group, "fluid_particle_mass_kg", s.fluid_particle_mass);
   h5::set_attribute(group, "lower_plate_z_m", s.plates.lower_z);
-  h5::set_attribute(group, "species_names", std::string("0 fluid, 1 shell, 2 lower_plate, 3 upper_plate"));
+  h5::set_attribute(group, "species_names", kind_legend());
 }
 
 }  // namespace

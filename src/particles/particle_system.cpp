@@ -18,6 +18,13 @@ const char* kind_name(Kind k) {
   return "?";
 }
 
+std::string kind_legend() {
+  std::string legend;
+  for (Kind k : kKinds)
+    legend += (legend.empty() ? "" : ", ") + std::to_string(static_cast<int>(k)) + " " + kind_name(k);
+  return legend;
+}
+
 std::uint32_t ParticleSystem::add(Kind k, const Vec3& x, double m) {
   if (!kind.empty() && static_cast<int>(k) < static_cast<int>(kind.back()))
     throw Error("internal: particles must be added in kind order");

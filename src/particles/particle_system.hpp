@@ -3,6 +3,7 @@
 // contiguous blocks by kind (fluid, shell, lower plate, upper plate), so an
 // interaction between two kinds is a loop over two index ranges.
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "common/vec3.hpp"
@@ -10,7 +11,11 @@
 namespace capsim {
 
 enum class Kind : std::uint8_t { Fluid = 0, Shell = 1, LowerPlate = 2, UpperPlate = 3 };
+inline constexpr Kind kKinds[] = {Kind::Fluid, Kind::Shell, Kind::LowerPlate, Kind::UpperPlate};
+// The one spelling of each kind ("fluid", "shell", "lower_plate", "upper_plate").
 const char* kind_name(Kind k);
+// "0 fluid, 1 shell, 2 lower_plate, 3 upper_plate": the species codes of run.h5.
+std::string kind_legend();
 
 struct IndexRange {
   std::uint32_t begin = 0;
