@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "analysis/summary_keys.hpp"
+
 namespace capsim {
 namespace {
 
@@ -113,23 +115,24 @@ RunAnalysis analyze_run(const RunRecord& run, const AnalysisOptions& options) {
 
 json analysis_summary(const RunAnalysis& a) {
   json j;
-  j["fracture_mode"] = a.fracture.mode;
-  j["crack_count"] = a.fracture.cracks.size();
+  put_summary_key(j, "fracture_mode", a.fracture.mode);
+  put_summary_key(j, "crack_count", a.fracture.cracks.size());
   json cracks = json::array();
   for (const auto& c : a.fracture.cracks) cracks.push_back(crack_json(c));
-  j["cracks"] = cracks;
-  j["fracture_analysis"] = fracture_details(a.fracture);
+  put_summary_key(j, "cracks", cracks);
+  put_summary_key(j, "fracture_analysis", fracture_details(a.fracture));
   const ReleaseAnalysis& r = a.release;
   const bool fluid = a.has_fluid;
-  j["release_exits"] = fluid ? json(r.exits) : json(nullptr);
+  put_summary_key(j, "release_exits", fluid ? json(r.exits) : json(nullptr));
   const bool dirs = fluid && r.directions_defined;
-  j["release_uniformity_index"] = dirs ? number_or_null(r.directions.uniformity_index) : json(nullptr);
-  j["release_resultant_length"] = dirs ? number_or_null(r.directions.resultant_length) : json(nullptr);
-  j["release_direction_entropy"] = dirs ? number_or_null(r.directions.entropy_index) : json(nullptr);
+  put_summary_key(j, "release_uniformity_index", dirs ? number_or_null(r.directions.uniformity_index) : json(nullptr));
+  put_summary_key(j, "release_resultant_length", dirs ? number_or_null(r.directions.resultant_length) : json(nullptr));
+  put_summary_key(j, "release_direction_entropy", dirs ? number_or_null(r.directions.entropy_index) : json(nullptr));
   const bool rate = fluid && r.after_first_break.defined;
-  j["release_rate_per_displacement"] = rate ? number_or_null(r.after_first_break.per_displacement) : json(nullptr);
-  j["release_rate_per_second"] = rate ? number_or_null(r.after_first_break.per_second) : json(nullptr);
-  j["release_analysis"] = fluid ? release_details(r) : json(nullptr);
+  put_summary_key(j, "release_rate_per_displacement",
+                  rate ? number_or_null(r.after_first_break.per_displacement) : json(nullptr));
+  put_summary_key(j, "release_rate_per_second", rate ? number_or_null(r.after_first_break.per_second) : json(nullptr));
+  put_summary_key(j, "release_analysis", fluid ? release_details(r) : json(nullptr));
   return j;
 }
 

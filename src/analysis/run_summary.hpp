@@ -8,6 +8,7 @@
 #include <string>
 
 #include "analysis/observables.hpp"
+#include "simulation/blow_up.hpp"
 #include "simulation/simulation.hpp"
 
 namespace capsim {
@@ -21,7 +22,9 @@ class RunSummary {
   RunSummary(std::size_t bonds_total, bool has_fluid) : bonds_total_(bonds_total), has_fluid_(has_fluid) {}
   void record(const Observables& o);
   static constexpr double kRuptureFraction = 0.01;
-  nlohmann::json to_json(const Simulation& sim, double wall_seconds, int threads, const std::string& status) const;
+  // The keys of summary.json that every run writes (analysis/summary_keys.hpp), but the analysis's.
+  nlohmann::json to_json(const Simulation& sim, double wall_seconds, int threads, std::int64_t restarts,
+                         const std::string& status) const;
   double peak_force() const { return peak_force_; }
   // The accumulators, for checkpoints: a restarted run goes on from them.
   struct State {
@@ -48,5 +51,8 @@ class RunSummary {
   double rupture_displacement_ = -1, rupture_force_ = 0;
   std::int64_t rows_ = 0;
 };
+
+// A run stopped by the blow-up guard: the report, with `sim` restored to the last good state.
+void add_blow_up(nlohmann::json& j, const BlowUpReport& r, const Simulation& sim);
 
 }  // namespace capsim

@@ -142,23 +142,8 @@ class RunOutputs {
   void finish(const Simulation& sim, const std::string& status, const std::optional<BlowUpReport>& failure,
               int threads) {
     h5_.write_fluid_exits(exits_.exits());
-    auto j = summary_.to_json(sim, wall_seconds(), threads, status);
-    j["restarts"] = restarts_;
-    if (failure) {
-      const BlowUpReport& r = *failure;
-      j["failure"] = {{"step", r.step},
-                      {"time_s", r.time},
-                      {"particle", r.particle},
-                      {"kind", r.kind},
-                      {"position_m", {r.position.x(), r.position.y(), r.position.z()}},
-                      {"velocity_m_per_s", {r.velocity.x(), r.velocity.y(), r.velocity.z()}},
-                      {"cause", r.cause},
-                      {"term", r.term},
-                      {"term_force_N", r.term_force},
-                      {"last_good_step", sim.step_count()},
-                      {"last_good_time_s", sim.time()}};
-      j["final_frame"] = "last good state before the failure";
-    }
+    auto j = summary_.to_json(sim, wall_seconds(), threads, restarts_, status);
+    if (failure) add_blow_up(j, *failure, sim);
     // The fracture and release analysis from run.h5, written into it with the
     // status; summary.json is in place before run.h5 says how the run ended.
     h5_.finish(

@@ -2,6 +2,7 @@
 
 #include <exception>
 
+#include "analysis/summary_keys.hpp"
 #include "io/analysis_writer.hpp"
 #include "io/run_record_reader.hpp"
 
@@ -17,7 +18,9 @@ nlohmann::json analyze_open_run_file(hid_t file) {
   try {
     return analysis_summary(analyze_and_write(file));
   } catch (const std::exception& e) {
-    return {{"analysis_error", e.what()}};
+    nlohmann::json j;
+    put_summary_key(j, "analysis_error", e.what());
+    return j;
   }
 }
 
