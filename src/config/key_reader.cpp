@@ -11,18 +11,6 @@
 namespace capsim {
 namespace {
 
-// The shortest of %.10g ... %.17g that reads back as the same double: the
-// resolved configuration in run.h5 must give a restarted run the very same
-// numbers.
-std::string format_number(double v) {
-  char buf[64];
-  for (int digits = 10; digits <= 17; ++digits) {
-    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
-    if (std::strtod(buf, nullptr) == v) break;
-  }
-  return buf;
-}
-
 bool parse_double(const std::string& text, double& out) {
   if (text.empty()) return false;
   errno = 0;
@@ -32,6 +20,15 @@ bool parse_double(const std::string& text, double& out) {
 }
 
 }  // namespace
+
+std::string format_number(double v) {
+  char buf[64];
+  for (int digits = 10; digits <= 17; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+    if (std::strtod(buf, nullptr) == v) break;
+  }
+  return buf;
+}
 
 bool Range::contains(double v) const {
   const bool lo_ok = lo_open ? v > lo : v >= lo;

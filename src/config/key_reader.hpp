@@ -22,6 +22,11 @@ struct KeySpec {
   std::string meaning;
 };
 
+// The shortest of %.10g ... %.17g that reads back as the same double: the
+// resolved configuration in run.h5 must give a restarted run the very same
+// numbers; docs/config.md prints defaults with it.
+std::string format_number(double v);
+
 // Allowed interval of a number; open or closed at each end.
 struct Range {
   double lo = -std::numeric_limits<double>::infinity();

@@ -12,10 +12,7 @@ double spring_constant_from_modulus(double youngs_modulus, double thickness, int
   return 6.0 * youngs_modulus * thickness / (3.0 * layers * std::sqrt(3.0));
 }
 
-double ShellParams::kb() const {
-  // Without E or kb the validation value of the paper is used (Eq. 13 with E = 4.85 MPa).
-  return spring_constant ? *spring_constant : 4.67;
-}
+double ShellParams::kb() const { return spring_constant ? *spring_constant : kValidationSpringConstant; }
 
 double SceneConfig::alpha() const {
   if (fluid.alpha) return *fluid.alpha;
@@ -26,33 +23,35 @@ namespace {
 
 void read_geometry(KeyReader& r, SceneConfig& c) {
   c.geometry.kind =
-      r.choice("scene.geometry", Geometry::Capsule, {{"capsule", Geometry::Capsule}, {"fluid_box", Geometry::FluidBox}},
+      r.choice("scene.geometry", c.geometry.kind, {{"capsule", Geometry::Capsule}, {"fluid_box", Geometry::FluidBox}},
                "capsule: the paper's liquid-filled shell; fluid_box: a cube of SPH fluid between the "
                "plates, no shell (the benchmark of the fluid alone).");
-  c.geometry.box_side = r.number("fluid_box.side", 20e-6, "m", Range::positive(),
+  c.geometry.box_side = r.number("fluid_box.side", c.geometry.box_side, "m", Range::positive(),
                                  "Edge of the fluid cube (scene.geometry = fluid_box); (side / dL + 1)^3 particles.");
-  c.capsule.outer_diameter =
-      r.number("capsule.outer_diameter", 31e-6, "m", Range::positive(), "Outer diameter of the shell (paper: 31 um).");
-  c.capsule.inner_diameter = r.number("capsule.inner_diameter", 26e-6, "m", Range::positive(),
+  c.capsule.outer_diameter = r.number("capsule.outer_diameter", c.capsule.outer_diameter, "m", Range::positive(),
+                                      "Outer diameter of the shell (paper: 31 um).");
+  c.capsule.inner_diameter = r.number("capsule.inner_diameter", c.capsule.inner_diameter, "m", Range::positive(),
                                       "Inner diameter of the shell = diameter of the liquid core (paper: 26 um).");
-  c.lattice.spacing = r.number("lattice.spacing", 1.07e-6, "m", Range::positive(),
+  c.lattice.spacing = r.number("lattice.spacing", c.lattice.spacing, "m", Range::positive(),
                                "Simple-cubic lattice spacing dL of shell and fluid sites. The default puts the shell "
                                "and fluid counts within 6 % of the paper's 5604 and 5731 (paper/DEVIATIONS.md).");
 }
 
 void read_fluid(KeyReader& r, SceneConfig& c) {
   auto& f = c.fluid;
-  f.enabled = r.boolean("fluid.enabled", true,
+  f.enabled = r.boolean("fluid.enabled", f.enabled,
                         "Fill the core with SPH fluid; false gives the empty shell "
                         "(no SPH work at all).");
-  f.rest_density = r.number("fluid.rest_density", 900.0, "kg/m^3", Range::positive(), "Reference density rho0.");
-  f.sound_speed = r.number("fluid.sound_speed", 1.1, "m/s", Range::positive(),
+  f.rest_density =
+      r.number("fluid.rest_density", f.rest_density, "kg/m^3", Range::positive(), "Reference density rho0.");
+  f.sound_speed = r.number("fluid.sound_speed", f.sound_speed, "m/s", Range::positive(),
                            "Reference speed of sound c0 of the Tait EOS (B = c0^2 rho0 / 7).");
-  f.dynamic_viscosity = r.number("fluid.dynamic_viscosity", 1e-3, "Pa s", Range::non_negative(),
+  f.dynamic_viscosity = r.number("fluid.dynamic_viscosity", f.dynamic_viscosity, "Pa s", Range::non_negative(),
                                  "Dynamic viscosity mu; the kinematic viscosity is nu = mu / rho0.");
-  f.support_ratio = r.number("fluid.support_ratio", 1.1, "1 (ratio to lattice.spacing)", Range::positive(),
+  f.support_ratio = r.number("fluid.support_ratio", f.support_ratio, "1 (ratio to lattice.spacing)", Range::positive(),
                              "Lucy kernel support radius h / dL (LAMMPS semantics: W = 0 for r >= h).");
-  f.viscosity_b = r.number("fluid.viscosity_b", 0.01, "1", Range::positive(), "b of Eq. 4 (singularity guard).");
+  f.viscosity_b =
+      r.number("fluid.viscosity_b", f.viscosity_b, "1", Range::positive(), "b of Eq. 4 (singularity guard).");
   f.alpha = r.optional_number("fluid.alpha", "1", Range::non_negative(), "8 nu / (h c0) (Eq. 5)",
                               "Artificial viscosity alpha of Eq. 4.");
   f.particle_mass =
@@ -60,113 +59,118 @@ void read_fluid(KeyReader& r, SceneConfig& c) {
                         "Mass of an SPH particle. A larger mass (the paper's Table 1 gives "
                         "2.7e-15 kg) starts the core compressed (DEVIATIONS.md D2).");
   f.density_kernel = r.choice<DensityKernel>(
-      "fluid.density_kernel", DensityKernel::Lucy, {{"lucy", DensityKernel::Lucy}, {"quadric", DensityKernel::Quadric}},
+      "fluid.density_kernel", f.density_kernel, {{"lucy", DensityKernel::Lucy}, {"quadric", DensityKernel::Quadric}},
       "Kernel of the density sum: Lucy, as the forces, or the quadric kernel of LAMMPS's sph/rhosum "
       "(forces stay Lucy; for runs compared with LAMMPS).");
 }
 
 void read_shell(KeyReader& r, SceneConfig& c) {
   auto& s = c.shell;
-  s.layers = static_cast<int>(r.integer("shell.layers", 3, 1, 100, "1", "Number of shell layers n used in Eq. 13."));
+  s.layers =
+      static_cast<int>(r.integer("shell.layers", s.layers, 1, 100, "1", "Number of shell layers n used in Eq. 13."));
   s.spring_constant =
-      r.optional_number("shell.spring_constant", "N/m", Range::positive(), "4.67 unless youngs_modulus is set",
+      r.optional_number("shell.spring_constant", "N/m", Range::positive(),
+                        format_number(ShellParams::kValidationSpringConstant) + " unless youngs_modulus is set",
                         "Spring constant kb of U = kb (r - r0)^2 (force 2 kb (r - r0)).");
   s.youngs_modulus = r.optional_number("shell.youngs_modulus", "Pa", Range::positive(), "unset",
                                        "Young's modulus E; kb = 6 E t0 / (3 n sqrt 3) (Eq. 13).");
-  s.break_ratio = r.number("shell.break_ratio", 1.2, "1", Range::above(1.0),
+  s.break_ratio = r.number("shell.break_ratio", s.break_ratio, "1", Range::above(1.0),
                            "A bond breaks for good when its length exceeds break_ratio x its own r0.");
-  s.particle_mass = r.number("shell.particle_mass", 2.7e-15, "kg", Range::positive(), "Mass of a shell particle.");
-  s.damping_ratio = r.number("shell.damping_ratio", 0.0, "1", Range::non_negative(),
+  s.particle_mass =
+      r.number("shell.particle_mass", s.particle_mass, "kg", Range::positive(), "Mass of a shell particle.");
+  s.damping_ratio = r.number("shell.damping_ratio", s.damping_ratio, "1", Range::non_negative(),
                              "Dashpot along each bond as a fraction of one bond's critical damping "
                              "(not in the paper; 0 = undamped as the paper).");
-  s.next_nearest_bonds = r.boolean("shell.next_nearest_bonds", true,
+  s.next_nearest_bonds = r.boolean("shell.next_nearest_bonds", s.next_nearest_bonds,
                                    "Bond next-nearest (sqrt 2 dL) shell neighbours as well as nearest ones.");
 }
 
 void read_repulsion(KeyReader& r, SceneConfig& c) {
   auto& p = c.repulsion;
-  p.epsilon = r.number("repulsion.epsilon", 5e-15, "J", Range::positive(),
+  p.epsilon = r.number("repulsion.epsilon", p.epsilon, "J", Range::positive(),
                        "epsilon of Eq. 12. 0 is refused: the repulsion is the only contact of the plates with the "
                        "capsule, which they would pass through.");
-  p.sigma_ratio = r.number("repulsion.sigma_ratio", 1.1, "1 (ratio to lattice.spacing)", Range::positive(),
+  p.sigma_ratio = r.number("repulsion.sigma_ratio", p.sigma_ratio, "1 (ratio to lattice.spacing)", Range::positive(),
                            "Repulsion radius sigma / dL; the force is zero for r >= sigma.");
-  p.exponent_a = r.number("repulsion.exponent_a", 12, "1", Range::positive(), "Exponent a of Eq. 12.");
-  p.exponent_b = r.number("repulsion.exponent_b", 6, "1", Range::non_negative(), "Exponent b of Eq. 12 (a > b).");
-  p.shift_force = r.boolean("repulsion.shift_force", false,
+  p.exponent_a = r.number("repulsion.exponent_a", p.exponent_a, "1", Range::positive(), "Exponent a of Eq. 12.");
+  p.exponent_b =
+      r.number("repulsion.exponent_b", p.exponent_b, "1", Range::non_negative(), "Exponent b of Eq. 12 (a > b).");
+  p.shift_force = r.boolean("repulsion.shift_force", p.shift_force,
                             "Not the paper: subtract the force at sigma, eps (a - b) / sigma [N], from Eq. 12's "
                             "force (energy E + (r - sigma) F(sigma)), so that force and energy are continuous at "
                             "sigma; false: Eq. 12 as printed, whose force jumps by eps (a - b) / sigma there "
                             "(DEVIATIONS.md D6).");
   c.coupling.virtual_particles =
-      r.boolean("coupling.virtual_particles", true,
+      r.boolean("coupling.virtual_particles", c.coupling.virtual_particles,
                 "Shell and plate particles within h of a fluid particle act as virtual fluid particles: they count in "
                 "its density and take the pressure force P_i/rho_i^2 (energy-consistent, DEVIATIONS.md D8); false: "
                 "the fluid meets the solid through Eq. 12 alone, as a LAMMPS export runs it.");
-  c.coupling.no_slip = r.boolean("coupling.no_slip", true,
+  c.coupling.no_slip = r.boolean("coupling.no_slip", c.coupling.no_slip,
                                  "The virtual particles also carry the artificial viscosity with the solid's "
                                  "velocity (no slip); false: free slip. No effect without virtual particles.");
 }
 
 void read_plates(KeyReader& r, SceneConfig& c) {
   auto& p = c.plates;
-  p.model = r.choice<PlateModel>("plates.model", PlateModel::Particles,
-                                 {{"particles", PlateModel::Particles}, {"wall", PlateModel::Wall}},
-                                 "Plates as particle layers (as the paper) or as analytic walls (Eq. 12 at "
-                                 "the normal distance; no plate particles, cheaper; the work on the capsule "
-                                 "agrees within 15 %, tests/plates_test.cpp).");
-  p.drive = r.choice<PlateDrive>("plates.drive", PlateDrive::Displacement,
+  p.model =
+      r.choice<PlateModel>("plates.model", p.model, {{"particles", PlateModel::Particles}, {"wall", PlateModel::Wall}},
+                           "Plates as particle layers (as the paper) or as analytic walls (Eq. 12 at "
+                           "the normal distance; no plate particles, cheaper; the work on the capsule "
+                           "agrees within 15 %, tests/plates_test.cpp).");
+  p.drive = r.choice<PlateDrive>("plates.drive", p.drive,
                                  {{"displacement", PlateDrive::Displacement}, {"force", PlateDrive::Force}},
                                  "Upper plate at constant speed, or a rigid body under a force ramp.");
-  p.speed = r.number("plates.speed", 0.1, "m/s", Range::positive(), "Upper plate speed (displacement drive).");
-  p.mass = r.number("plates.mass", 1e-12, "kg", Range::positive(), "Upper plate mass (force drive).");
-  p.force_rate = r.number("plates.force_rate", 10.0, "N/s", Range::positive(),
+  p.speed = r.number("plates.speed", p.speed, "m/s", Range::positive(), "Upper plate speed (displacement drive).");
+  p.mass = r.number("plates.mass", p.mass, "kg", Range::positive(), "Upper plate mass (force drive).");
+  p.force_rate = r.number("plates.force_rate", p.force_rate, "N/s", Range::positive(),
                           "Applied downward force on the upper plate grows as force_rate x t (force drive).");
   p.max_force = r.optional_number("plates.max_force", "N", Range::positive(), "unset (no cap)",
                                   "Force drive: the applied force stops growing at this value.");
-  p.damping_time = r.number("plates.damping_time", 0.0, "s", Range::non_negative(),
+  p.damping_time = r.number("plates.damping_time", p.damping_time, "s", Range::non_negative(),
                             "Force drive: plate velocity relaxes to zero with this time (0: undamped).");
-  p.width = r.number("plates.width", 50e-6, "m", Range::positive(), "Side of the square particle plates.");
-  p.layers = static_cast<int>(r.integer("plates.layers", 1, 1, 10, "1", "Particle layers per plate."));
-  p.clearance = r.number("plates.clearance", 0.0, "m", Range::non_negative(),
+  p.width = r.number("plates.width", p.width, "m", Range::positive(), "Side of the square particle plates.");
+  p.layers = static_cast<int>(r.integer("plates.layers", p.layers, 1, 10, "1", "Particle layers per plate."));
+  p.clearance = r.number("plates.clearance", p.clearance, "m", Range::non_negative(),
                          "Initial gap between the upper plate and contact with the shell.");
-  c.settle.gravity =
-      r.number("settle.gravity", 0.0, "m/s^2", Range::non_negative(), "Gravity along -z (settling and compression).");
-  c.settle.duration = r.number("settle.duration", 0.0, "s", Range::non_negative(),
+  c.settle.gravity = r.number("settle.gravity", c.settle.gravity, "m/s^2", Range::non_negative(),
+                              "Gravity along -z (settling and compression).");
+  c.settle.duration = r.number("settle.duration", c.settle.duration, "s", Range::non_negative(),
                                "Settling time before the upper plate starts to move.");
 }
 
 void read_integrator(KeyReader& r, SceneConfig& c) {
   auto& i = c.integrator;
-  i.mode = r.choice<TimestepMode>("integrator.timestep", TimestepMode::Adaptive,
+  i.mode = r.choice<TimestepMode>("integrator.timestep", i.mode,
                                   {{"fixed", TimestepMode::Fixed}, {"adaptive", TimestepMode::Adaptive}},
                                   "Fixed dt, or dt = safety x the tightest stability limit of the active terms.");
-  i.dt = r.number("integrator.dt", 1e-10, "s", Range::positive(), "Fixed timestep (paper: 1e-10 s).");
-  i.safety = r.number("integrator.safety", 0.5, "1", Range::half_open(0.0, 1.0),
+  i.dt = r.number("integrator.dt", i.dt, "s", Range::positive(), "Fixed timestep (paper: 1e-10 s).");
+  i.safety = r.number("integrator.safety", i.safety, "1", Range::half_open(0.0, 1.0),
                       "Adaptive dt as a fraction of the stability limit.");
-  i.dt_max = r.number("integrator.dt_max", 1e-8, "s", Range::positive(), "Upper bound of the adaptive dt.");
-  i.dt_min = r.number("integrator.dt_min", 1e-14, "s", Range::positive(),
+  i.dt_max = r.number("integrator.dt_max", i.dt_max, "s", Range::positive(), "Upper bound of the adaptive dt.");
+  i.dt_min = r.number("integrator.dt_min", i.dt_min, "s", Range::positive(),
                       "An adaptive dt below this stops the run as a blow-up.");
-  i.skin_ratio = r.number("integrator.skin_ratio", 0.3, "1 (ratio to lattice.spacing)", Range::positive(),
+  i.skin_ratio = r.number("integrator.skin_ratio", i.skin_ratio, "1 (ratio to lattice.spacing)", Range::positive(),
                           "Verlet-list skin / dL; lists are rebuilt when a particle has moved half of it.");
-  i.max_speed = r.number("integrator.max_speed", 100.0, "m/s", Range::positive(),
+  i.max_speed = r.number("integrator.max_speed", i.max_speed, "m/s", Range::positive(),
                          "Blow-up guard: a particle faster than this stops the run with a diagnostic.");
-  i.max_step_travel = r.number("integrator.max_step_travel", 0.5, "1 (ratio to lattice.spacing)", Range::positive(),
-                               "Blow-up guard: a particle that moves more than this x lattice.spacing in one step "
-                               "stops the run with a diagnostic (the step no longer resolves its motion).");
+  i.max_step_travel =
+      r.number("integrator.max_step_travel", i.max_step_travel, "1 (ratio to lattice.spacing)", Range::positive(),
+               "Blow-up guard: a particle that moves more than this x lattice.spacing in one step "
+               "stops the run with a diagnostic (the step no longer resolves its motion).");
 }
 
 void read_run_output(KeyReader& r, SceneConfig& c) {
-  c.run.end_displacement = r.number("run.end_displacement", 0.7, "1", Range::half_open(0.0, 1.0),
+  c.run.end_displacement = r.number("run.end_displacement", c.run.end_displacement, "1", Range::half_open(0.0, 1.0),
                                     "Stop when the plate travel since contact reaches this fraction of H0.");
-  c.run.max_time = r.number("run.max_time", 1e-2, "s", Range::positive(), "Simulated time limit.");
-  c.run.max_steps = r.integer("run.max_steps", 0, 0, 1000000000000L, "1", "Step limit (0: none).");
-  c.run.domain_factor = r.number("run.domain_factor", 3.0, "1", Range::above(1.0),
+  c.run.max_time = r.number("run.max_time", c.run.max_time, "s", Range::positive(), "Simulated time limit.");
+  c.run.max_steps = r.integer("run.max_steps", c.run.max_steps, 0, 1000000000000L, "1", "Step limit (0: none).");
+  c.run.domain_factor = r.number("run.domain_factor", c.run.domain_factor, "1", Range::above(1.0),
                                  "Particles farther than domain_factor x R_out from the capsule centre "
                                  "(laterally) leave the simulation and count as released.");
-  c.output.frame_interval = r.number("output.frame_interval", 2e-5, "s", Range::positive(),
+  c.output.frame_interval = r.number("output.frame_interval", c.output.frame_interval, "s", Range::positive(),
                                      "Simulated time between particle frames in run.h5.");
-  c.output.observable_interval = r.number("output.observable_interval", 1e-6, "s", Range::positive(),
-                                          "Simulated time between rows of observables.");
+  c.output.observable_interval = r.number("output.observable_interval", c.output.observable_interval, "s",
+                                          Range::positive(), "Simulated time between rows of observables.");
   c.output.checkpoint_interval = r.optional_number(
       "output.checkpoint_interval", "s", Range::non_negative(), "output.frame_interval (one per frame)",
       "Simulated time between checkpoints (OUTDIR/checkpoint.h5, which `capsim run --restart OUTDIR` "

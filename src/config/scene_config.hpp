@@ -1,7 +1,9 @@
 #pragma once
 // The typed parameters of one scene, all in SI units. load_scene_config() is
 // the only place that maps scene keys to these fields; docs/config.md is
-// generated from the same reads (capsim config-doc).
+// generated from the same reads (capsim config-doc). Each initialiser below is
+// its key's default, stated nowhere else: the reads pass the field's initial
+// value to the KeyReader, which records it for docs/config.md.
 #include <optional>
 #include <string>
 #include <vector>
@@ -54,6 +56,8 @@ struct ShellParams {
   bool next_nearest_bonds = true;         // -, bond sqrt(2) dL neighbours too
   double damping_ratio = 0.0;             // -, bond dashpot as a fraction of critical (not in the paper)
   double kb() const;                      // N/m, resolved spring constant
+  // N/m, kb without spring_constant or youngs_modulus: the paper's validation value (Eq. 13, E = 4.85 MPa)
+  static constexpr double kValidationSpringConstant = 4.67;
 };
 
 struct RepulsionParams {
