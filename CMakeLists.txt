@@ -39,6 +39,10 @@ find_package(nlohmann_json 3 REQUIRED)
 
 string(TIMESTAMP CAPSIM_BUILD_DATE "%Y-%m-%d" UTC)
 configure_file(src/common/version.hpp.in ${CMAKE_BINARY_DIR}/generated/capsim/version.hpp @ONLY)
+# docs/file-format.md.in (the prose of docs/file-format.md) compiled in, for `capsim file-format-doc`.
+file(READ docs/file-format.md.in CAPSIM_FILE_FORMAT_TEMPLATE)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS docs/file-format.md.in)
+configure_file(src/io/file_format_template.hpp.in ${CMAKE_BINARY_DIR}/generated/capsim/file_format_template.hpp @ONLY)
 
 file(GLOB_RECURSE CAPSIM_CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 list(FILTER CAPSIM_CORE_SOURCES EXCLUDE REGEX ".*/src/app/main\\.cpp$")

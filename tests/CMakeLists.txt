@@ -50,6 +50,10 @@ else()
   message(STATUS "no SPH-enabled lmp (scripts/build_lammps): lammps_filled_crosscheck not added")
 endif()
 
+# The generated docs (docs/config.md, docs/file-format.md) as committed: regenerated and compared.
+add_test(NAME generated_docs COMMAND ${CMAKE_COMMAND} -DCAPSIM=$<TARGET_FILE:capsim> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                                     -P ${CMAKE_CURRENT_SOURCE_DIR}/generated_docs.cmake)
+
 # run.xdmf against run.h5, as ParaView's reader sees them.
 add_test(NAME xdmf_consistency COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/xdmf_consistency_test.py
                                        $<TARGET_FILE:capsim>)

@@ -1,5 +1,5 @@
 // capsim command line: run, check, analyze, design, render, bench,
-// export-lammps, config-doc. Every failure ends here as one line on stderr,
+// export-lammps, config-doc, file-format-doc. Every failure ends here as one line on stderr,
 // `capsim: error: ...`, and the exit status of common/exit_status.hpp.
 #include <boost/program_options.hpp>
 #include <cstdio>
@@ -17,6 +17,7 @@
 #include "common/error.hpp"
 #include "common/exit_status.hpp"
 #include "config/scene_config.hpp"
+#include "io/file_format_doc.hpp"
 #include "lammps/lammps_export.hpp"
 #include "scene/scene.hpp"
 #include "scene/scene_size_estimate.hpp"
@@ -42,6 +43,7 @@ const char* kUsage =
     "  bench [--scene FILE|--defaults] [--steps N] [--threads T...] [--json]   time steps (median of repeats)\n"
     "  export-lammps SCENE|--defaults [--set k=v]... -o DIR   LAMMPS data file + input script of the scene\n"
     "  config-doc                         print the scene key reference (docs/config.md)\n"
+    "  file-format-doc                    print the run file reference (docs/file-format.md)\n"
     "  --version\n"
     "--defaults uses the built-in defaults (the paper's validation scene) instead of a scene file.\n"
     "Exit status: 0 done, 1 numerical failure, 2 bad input, 3 I/O failure, 4 out of memory,\n"
@@ -136,10 +138,13 @@ int dispatch(const std::string& cmd, int argc, char** argv) {
 #ifdef CAPSIM_WITH_RENDER
   if (cmd == "render") return render_main(argc - 1, argv + 1);
 #endif
-  if (cmd == "config-doc" || cmd == "--version" || cmd == "--help" || cmd == "-h" || cmd == "help") {
+  if (cmd == "config-doc" || cmd == "file-format-doc" || cmd == "--version" || cmd == "--help" || cmd == "-h" ||
+      cmd == "help") {
     if (argc > 2) throw Error(cmd + " takes no arguments (got '" + argv[2] + "')");
     if (cmd == "config-doc")
       std::fputs(config_reference_markdown().c_str(), stdout);
+    else if (cmd == "file-format-doc")
+      std::fputs(file_format_markdown().c_str(), stdout);
     else if (cmd == "--version")
       std::printf("capsim %s\n", kVersion);
     else
