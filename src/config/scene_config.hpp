@@ -1,7 +1,9 @@
 #pragma once
 // The typed parameters of one scene, all in SI units. load_scene_config() is
 // the only place that maps scene keys to these fields; docs/config.md is
-// generated from the same reads (capsim config-doc).
+// generated from the same reads (capsim config-doc). Each initialiser below is
+// its key's default, stated nowhere else: the reads pass the field's initial
+// value to the KeyReader, which records it for docs/config.md.
 #include <optional>
 #include <string>
 #include <vector>
@@ -43,7 +45,7 @@ struct FluidParams {
   double rest_density = 900.0;                 // kg/m^3, rho0
   double sound_speed = 1.1;                    // m/s, c0
   double dynamic_viscosity = 1e-3;             // Pa s, mu (kinematic nu = mu / rho0)
-  double support_ratio = 1.1;                  // h / dL, h = Lucy kernel support radius
+  double support_ratio = 1.1;                  // h / dL, h = kernel support radius
   double viscosity_b = 0.01;                   // -, b of Eq. 4
   std::optional<double> alpha;                 // -, artificial viscosity; default 8 nu / (h c0) (Eq. 5)
   std::optional<double> particle_mass;         // kg; default: the mass that gives rho0 in the bulk lattice
@@ -62,6 +64,8 @@ struct ShellParams {
   BondLaw bond_law = BondLaw::Harmonic;   // -, force law of a bond
   std::optional<double> soften_ratio;     // -, bilinear law: softening starts at soften_ratio * r0
   double kb() const;                      // N/m, resolved spring constant
+  // N/m, kb without spring_constant or youngs_modulus: the paper's validation value (Eq. 13, E = 4.85 MPa)
+  static constexpr double kValidationSpringConstant = 4.67;
 };
 
 struct RepulsionParams {
