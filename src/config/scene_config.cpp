@@ -58,11 +58,11 @@ void read_fluid(KeyReader& r, SceneConfig& c) {
       r.optional_number("fluid.particle_mass", "kg", Range::positive(), "the mass that gives rho0 in the bulk lattice",
                         "Mass of an SPH particle. A larger mass (the paper's Table 1 gives "
                         "2.7e-15 kg) starts the core compressed (DEVIATIONS.md D2).");
-  f.kernel = r.choice<SphKernel>("fluid.kernel", f.kernel,
-                                 {{"lucy", SphKernel::Lucy}, {"wendland_c2", SphKernel::WendlandC2}},
-                                 "Smoothing kernel of the SPH forces and the virtual particles: Lucy (the paper's, "
-                                 "as LAMMPS), or Wendland C2 (no pairing instability; for a wider support, "
-                                 "fluid.support_ratio > 1.1).");
+  f.kernel =
+      r.choice<SphKernel>("fluid.kernel", f.kernel, {{"lucy", SphKernel::Lucy}, {"wendland_c2", SphKernel::WendlandC2}},
+                          "Smoothing kernel of the SPH forces and the virtual particles: Lucy (the paper's, "
+                          "as LAMMPS), or Wendland C2 (no pairing instability; for a wider support, "
+                          "fluid.support_ratio > 1.1).");
   f.density_kernel = r.choice<SphKernel>(
       "fluid.density_kernel", f.kernel,
       {{"lucy", SphKernel::Lucy}, {"wendland_c2", SphKernel::WendlandC2}, {"quadric", SphKernel::Quadric}},
