@@ -52,7 +52,7 @@ from MDAnalysis.coordinates.H5MD import H5MDReader  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "paper" / "scripts"))
-from capsim_runs import Run  # noqa: E402
+from run_folder import Run  # noqa: E402
 
 PART = "/particles/capsule"
 AUTHOR = "H5MD Test Author"

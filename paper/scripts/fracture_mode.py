@@ -33,7 +33,7 @@ def _summary(run_or_dir):
 
 
 def fracture_mode(run_or_dir):
-    """The solver's fracture analysis of a run (a capsim_runs.Run or a run directory)."""
+    """The solver's fracture analysis of a run (a run_folder.Run or a run directory)."""
     s, d = _summary(run_or_dir)
     if "fracture_mode" not in s:
         print("error: %s/summary.json has no fracture_mode (written by a capsim without the fracture "
