@@ -44,13 +44,57 @@ file(READ docs/file-format.md.in CAPSIM_FILE_FORMAT_TEMPLATE)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS docs/file-format.md.in)
 configure_file(src/io/file_format_template.hpp.in ${CMAKE_BINARY_DIR}/generated/capsim/file_format_template.hpp @ONLY)
 
-file(GLOB_RECURSE CAPSIM_CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp)
-list(FILTER CAPSIM_CORE_SOURCES EXCLUDE REGEX ".*/src/app/main\\.cpp$")
-add_library(capsim_core STATIC ${CAPSIM_CORE_SOURCES})
-target_include_directories(capsim_core PUBLIC src ${CMAKE_BINARY_DIR}/generated ${HDF5_INCLUDE_DIRS})
-target_compile_definitions(capsim_core PUBLIC CAPSIM_CXX_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE}")
-target_link_libraries(capsim_core PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen ${HDF5_LIBRARIES}
+# One static library per layer, bottom first; each links the layer below it,
+# so it sees everything beneath and nothing above (a symbol used against the
+# layers does not link). The folders, in this order, are also the order that
+# scripts/check_layers.py enforces on every #include before anything compiles
+# (target capsim_layers; ctest `layers`): a file may include its own folder or
+# one listed earlier. ARCHITECTURE.md draws the same house.
+set(CAPSIM_LAYERS_FILE ${CMAKE_BINARY_DIR}/layers.txt)
+file(WRITE ${CAPSIM_LAYERS_FILE} "")
+set(CAPSIM_PREVIOUS_LAYER "")
+function(capsim_layer name)
+  set(sources "")
+  foreach(folder ${ARGN})
+    file(GLOB found CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${folder}/*.cpp)
+    list(APPEND sources ${found})
+  endforeach()
+  list(FILTER sources EXCLUDE REGEX ".*/src/app/main\\.cpp$")
+  add_library(${name} STATIC ${sources})
+  add_dependencies(${name} capsim_layers)
+  if(CAPSIM_PREVIOUS_LAYER)
+    target_link_libraries(${name} PUBLIC ${CAPSIM_PREVIOUS_LAYER})
+  endif()
+  list(JOIN ARGN " " folders)
+  file(APPEND ${CAPSIM_LAYERS_FILE} "${name}: ${folders}\n")
+  set(CAPSIM_PREVIOUS_LAYER ${name} PARENT_SCOPE)
+endfunction()
+
+add_custom_target(capsim_layers ALL
+                  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_layers.py ${CAPSIM_LAYERS_FILE}
+                          ${PROJECT_SOURCE_DIR}
+                  COMMENT "Checking that no #include points up the layers")
+
+capsim_layer(capsim_base common config)
+target_include_directories(capsim_base PUBLIC src ${CMAKE_BINARY_DIR}/generated ${HDF5_INCLUDE_DIRS})
+target_compile_definitions(capsim_base PUBLIC CAPSIM_CXX_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE}")
+target_link_libraries(capsim_base PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen ${HDF5_LIBRARIES}
                       Boost::program_options nlohmann_json::nlohmann_json)
+capsim_layer(capsim_model particles neighbor kernels scene)
+capsim_layer(capsim_terms forces sph lsm repulsion gravity coupling terms)
+capsim_layer(capsim_simulation integrate plates simulation)
+capsim_layer(capsim_analysis analysis)
+capsim_layer(capsim_io io)
+capsim_layer(capsim_lammps lammps)
+capsim_layer(capsim_run run)
+capsim_layer(capsim_design design)
+# render/ (its own CMakeLists.txt) sits here: it reads run files through capsim_io.
+file(APPEND ${CAPSIM_LAYERS_FILE} "capsim_render: render\n")
+set(CAPSIM_BELOW_RENDER ${CAPSIM_PREVIOUS_LAYER})
+capsim_layer(capsim_app app)
+# Everything but the command's main(): what the tests link.
+add_library(capsim_core INTERFACE)
+target_link_libraries(capsim_core INTERFACE capsim_app)
 
 add_executable(capsim src/app/main.cpp)
 target_link_libraries(capsim PRIVATE capsim_core)

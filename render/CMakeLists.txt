@@ -11,6 +11,6 @@ set(CAPSIM_RENDER_FONT "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"
 file(GLOB CAPSIM_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(capsim_render STATIC ${CAPSIM_RENDER_SOURCES})
 target_include_directories(capsim_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(capsim_render PUBLIC capsim_core PNG::PNG
+target_link_libraries(capsim_render PUBLIC ${CAPSIM_BELOW_RENDER} PNG::PNG
                       PRIVATE PkgConfig::OSMESA Freetype::Freetype)
 target_compile_definitions(capsim_render PRIVATE CAPSIM_RENDER_FONT="${CAPSIM_RENDER_FONT}")

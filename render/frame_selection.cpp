@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <sstream>
 
-#include "analysis/observable_columns.hpp"
 #include "common/error.hpp"
+#include "io/observable_columns.hpp"
 
 namespace capsim::render {
 namespace {

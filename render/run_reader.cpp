@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <limits>
 
-#include "analysis/observable_columns.hpp"
 #include "common/error.hpp"
+#include "io/observable_columns.hpp"
 #include "io/run_file_layout.hpp"
 
 namespace capsim::render {

@@ -110,7 +110,10 @@ set_tests_properties(paper_readings_quick PROPERTIES TIMEOUT 1200 DEPENDS paper_
 # The best-reading preset's scene files (paper/scenes/PRESET/) against the literal scenes + paper/readings.tsv.
 add_test(NAME preset_scenes COMMAND make -s -C ${PROJECT_SOURCE_DIR}/paper check-preset)
 
-# Issue 12: the table of bad inputs (tests/bad_input/cases.tsv), each with its exit status and message.
+# The layer check of the build (scripts/check_layers.py) on made-up trees, then on this tree.
+add_test(NAME layers COMMAND /usr/bin/python3 -B ${CMAKE_CURRENT_SOURCE_DIR}/check_layers_test.py ${CAPSIM_LAYERS_FILE})
+
+# The table of bad inputs (tests/bad_input/cases.tsv), each with its exit status and message.
 add_test(NAME bad_input COMMAND /usr/bin/python3 -B ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_test.py $<TARGET_FILE:capsim>)
 set_tests_properties(bad_input PROPERTIES LABELS bad_input TIMEOUT 900)
 

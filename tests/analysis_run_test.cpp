@@ -11,9 +11,9 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "app/run_command.hpp"
 #include "io/hdf5_file.hpp"
 #include "io/run_file_layout.hpp"
+#include "run/run_scene.hpp"
 
 using namespace capsim;
 namespace fs = std::filesystem;

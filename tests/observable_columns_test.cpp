@@ -1,7 +1,7 @@
-// The observable columns (analysis/observable_columns.hpp) as observables.csv
+// The observable columns (io/observable_columns.hpp) as observables.csv
 // and run.h5 hold them: the CSV header and rows, and /observables with each
 // column's unit and nothing else.
-#include "analysis/observable_columns.hpp"
+#include "io/observable_columns.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,9 +11,9 @@
 #include <set>
 #include <sstream>
 
-#include "app/run_command.hpp"
 #include "io/hdf5_file.hpp"
 #include "io/run_file_layout.hpp"
+#include "run/run_scene.hpp"
 
 using namespace capsim;
 namespace fs = std::filesystem;

@@ -10,10 +10,10 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
-#include "app/run_command.hpp"
 #include "common/error.hpp"
 #include "io/hdf5_file.hpp"
 #include "io/run_analysis_io.hpp"
+#include "run/run_scene.hpp"
 
 using namespace capsim;
 namespace fs = std::filesystem;

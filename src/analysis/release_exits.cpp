@@ -2,8 +2,8 @@
 
 #include <limits>
 
-#include "analysis/release.hpp"
 #include "common/error.hpp"
+#include "simulation/release.hpp"
 
 namespace capsim {
 

@@ -7,8 +7,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "analysis/observables.hpp"
 #include "simulation/blow_up.hpp"
+#include "simulation/observables.hpp"
 #include "simulation/simulation.hpp"
 
 namespace capsim {

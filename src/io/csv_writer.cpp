@@ -5,15 +5,15 @@
 #include <fstream>
 #include <iterator>
 
-#include "analysis/observable_columns.hpp"
 #include "common/error.hpp"
 #include "io/durable_file.hpp"
+#include "io/observable_columns.hpp"
 
 namespace capsim {
 
 namespace {
 
-// "step,time_s,dt_s,...": the columns of analysis/observable_columns.hpp with their units.
+// "step,time_s,dt_s,...": the columns of io/observable_columns.hpp with their units.
 std::string observables_csv_header() {
   std::string header;
   for (const ObservableColumn* c : kObservableColumns) header += (header.empty() ? "" : ",") + csv_column_name(*c);

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <string>
 
-#include "analysis/observables.hpp"
+#include "simulation/observables.hpp"
 
 namespace capsim {
 

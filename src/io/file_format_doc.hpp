@@ -2,7 +2,7 @@
 // docs/file-format.md, generated (`capsim file-format-doc`): the hand-written
 // prose of docs/file-format.md.in with its tables of observable columns,
 // summary.json keys and species codes filled in from their declarations
-// (analysis/observable_columns.hpp, analysis/summary_keys.hpp, particles/).
+// (io/observable_columns.hpp, analysis/summary_keys.hpp, particles/).
 #include <string>
 
 namespace capsim {

@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cstdlib>
 
-#include "analysis/observable_columns.hpp"
 #include "capsim/version.hpp"
 #include "common/error.hpp"
 #include "io/durable_file.hpp"
+#include "io/observable_columns.hpp"
 #include "io/run_file_layout.hpp"
 
 namespace capsim {

@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "analysis/observable_columns.hpp"
-#include "analysis/observables.hpp"
 #include "analysis/release_exits.hpp"
 #include "io/hdf5_file.hpp"
+#include "io/observable_columns.hpp"
+#include "simulation/observables.hpp"
 #include "simulation/simulation.hpp"
 
 namespace capsim {

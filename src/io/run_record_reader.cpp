@@ -1,9 +1,9 @@
 #include "io/run_record_reader.hpp"
 
-#include "analysis/observable_columns.hpp"
 #include "common/error.hpp"
 #include "config/scene_config.hpp"
 #include "io/hdf5_file.hpp"
+#include "io/observable_columns.hpp"
 #include "io/run_file_layout.hpp"
 
 namespace capsim {

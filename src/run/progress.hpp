@@ -3,7 +3,7 @@
 // lines at a slower pace otherwise (logs, CI).
 #include <chrono>
 
-#include "analysis/observables.hpp"
+#include "simulation/observables.hpp"
 
 namespace capsim {
 

@@ -7,9 +7,9 @@
 #include <cstdio>
 #include <limits>
 
-#include "analysis/release.hpp"
 #include "common/error.hpp"
 #include "integrate/velocity_verlet.hpp"
+#include "simulation/release.hpp"
 
 namespace capsim {
 namespace {

@@ -4,7 +4,6 @@
 #include <memory>
 #include <string>
 
-#include "analysis/observables.hpp"
 #include "config/scene_config.hpp"
 #include "forces/force_accumulator.hpp"
 #include "forces/force_term.hpp"
@@ -14,6 +13,7 @@
 #include "plates/upper_plate.hpp"
 #include "scene/scene.hpp"
 #include "simulation/blow_up.hpp"
+#include "simulation/observables.hpp"
 #include "simulation/simulation_state.hpp"
 #include "simulation/stage_times.hpp"
 #include "terms/term_registry.hpp"

@@ -1,4 +1,4 @@
-#include "analysis/observable_columns.hpp"
+#include "io/observable_columns.hpp"
 
 #include <cstdio>
 #include <cstring>

@@ -1,4 +1,4 @@
-#include "analysis/release.hpp"
+#include "simulation/release.hpp"
 
 #include <algorithm>
 #include <array>

@@ -5,7 +5,7 @@
 // or name its entries; no other file spells a column.
 #include <string>
 
-#include "analysis/observables.hpp"
+#include "simulation/observables.hpp"
 
 namespace capsim {
 
