@@ -12,10 +12,13 @@ CAPSIM_GL_FUNCTIONS(CAPSIM_GL_DEFINE)
 #undef CAPSIM_GL_DEFINE
 
 void load_gl_api(ProcLoader loader) {
+// `name` is pasted into identifiers and strings, so it cannot be parenthesised.
+// NOLINTBEGIN(bugprone-macro-parentheses)
 #define CAPSIM_GL_LOAD(type, name)                   \
   name = reinterpret_cast<type>(loader("gl" #name)); \
   if (!name) throw Error("OpenGL driver lacks gl" #name " (need OpenGL 4.5 core, OSMesa)");
   CAPSIM_GL_FUNCTIONS(CAPSIM_GL_LOAD)
+  // NOLINTEND(bugprone-macro-parentheses)
 #undef CAPSIM_GL_LOAD
 }
 

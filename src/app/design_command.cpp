@@ -164,7 +164,7 @@ std::vector<FreeParameter> free_parameters(const DesignOptions& o, std::size_t t
 }
 
 fs::path fresh_output_dir(const std::string& dir) {
-  const fs::path d(dir);
+  fs::path d(dir);
   if (fs::exists(d / "design.json") || fs::exists(d / "run-001"))
     throw Error(dir + ": already holds a design (design.json or run-001); choose a new -o DIR");
   std::error_code ec;

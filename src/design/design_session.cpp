@@ -363,7 +363,8 @@ class DesignSession {
     for (int k = 1; k <= setup_.noise_runs; ++k) {
       std::vector<double> v = best.values;
       const double sign = k % 2 ? 1.0 : -1.0;
-      v[0] *= 1.0 + sign * setup_.noise_step * ((k + 1) / 2);
+      const int steps_out = (k + 1) / 2;  // 1, 1, 2, 2, ...: alternately above and below the best run
+      v[0] *= 1.0 + sign * setup_.noise_step * steps_out;
       Point x;
       for (std::size_t j = 0; j < v.size(); ++j) x.push_back(setup_.free[j].to_search(v[j]));
       batch.push_back(prepare(x, v, "noise"));

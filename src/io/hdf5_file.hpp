@@ -47,7 +47,7 @@ Handle create_series(hid_t parent, const std::string& name, hid_t type, const st
 // Appends one row (tail-shaped) of `type` from data.
 void append_row(hid_t dataset, hid_t type, const void* data);
 // Appends `count` consecutive rows at once.
-void append_rows(hid_t dataset, hid_t type, hsize_t count, const void* data);
+void append_rows(hid_t dataset, hid_t type, hsize_t rows, const void* data);
 // A fixed dataset written once (or overwritten with write_full).
 Handle create_fixed(hid_t parent, const std::string& name, hid_t type, const std::vector<hsize_t>& dims,
                     const void* data);

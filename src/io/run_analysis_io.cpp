@@ -9,7 +9,7 @@
 namespace capsim {
 
 RunAnalysis analyze_and_write(hid_t file, const AnalysisOptions& options) {
-  const RunAnalysis a = analyze_run(read_run_record(file), options);
+  RunAnalysis a = analyze_run(read_run_record(file), options);
   write_analysis(file, a);
   return a;
 }

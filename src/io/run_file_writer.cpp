@@ -68,7 +68,7 @@ void write_parameters(hid_t group, const Simulation& sim, const RunMetadata& met
   h5::set_attribute(group, "status", std::string("running"));
   h5::set_attribute(group, "fluid_particles", std::int64_t(p.fluid.size()));
   h5::set_attribute(group, "shell_particles", std::int64_t(p.shell.size()));
-  h5::set_attribute(group, "plate_particles", std::int64_t(p.lower_plate.size() + p.upper_plate.size()));
+  h5::set_attribute(group, "plate_particles", std::int64_t(p.lower_plate.size()) + std::int64_t(p.upper_plate.size()));
   h5::set_attribute(group, "capsule_height_m", s.capsule_height);
   h5::set_attribute(group, "contact_gap_m", sim.contact_gap());
   h5::set_attribute(group, "lattice_spacing_m", sim.config().lattice.spacing);
@@ -107,7 +107,7 @@ RunFileWriter::RunFileWriter(const std::string& path, const Simulation& sim, con
     h5::set_variable_string_attribute(units.id(), "system", "SI");
   }
   const hsize_t n = sim.particles().size();
-  auto add = [&](const char* path, hid_t type, std::vector<hsize_t> tail, const char* unit) {
+  auto add = [&](const char* path, hid_t type, const std::vector<hsize_t>& tail, const char* unit) {
     particle_elements_.emplace_back(path, make_element(f, path, type, tail, unit));
   };
   add(layout::kPosition, H5T_NATIVE_DOUBLE, {n, 3}, "m");

@@ -7,7 +7,7 @@
 namespace capsim {
 
 // Rewrites the whole file (it is small); `h5_name` is relative to the xdmf.
-void write_xdmf(const std::string& path, const std::string& h5_name, std::size_t particles,
+void write_xdmf(const std::string& path, const std::string& h5_name, std::size_t n,
                 const std::vector<double>& frame_times);
 
 }  // namespace capsim

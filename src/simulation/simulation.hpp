@@ -70,7 +70,7 @@ class Simulation {
 
   // The whole dynamic state, and its exact restoration (checkpoint/restart,
   // the blow-up guard's last good state); simulation_state.cpp.
-  void save_state(SimulationState& into) const;  // reuses into's memory
+  void save_state(SimulationState& s) const;  // reuses s's memory
   SimulationState save_state() const {
     SimulationState s;
     save_state(s);

@@ -44,7 +44,7 @@ class SphFluid {
 
  private:
   template <typename Kernel>
-  void sum_density(const ForceContext& ctx, const Kernel& w);
+  void sum_density(const ForceContext& ctx, const Kernel& kernel);
   SphParams params_;
   ForceKernel kernel_;
   DensityKernelFn density_kernel_;
