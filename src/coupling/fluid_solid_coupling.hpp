@@ -58,8 +58,8 @@ struct CouplingPair {
     if (r_sq < sigma_sq) {
       const double r = std::sqrt(r_sq);
       s += repulsion.force_over_r(r);
-      out.stiffness = std::abs(repulsion.stiffness(r));
-      out.energy = repulsion.energy(r);
+      if (out.want_stiffness) out.stiffness = std::abs(repulsion.stiffness(r));
+      if (out.want_energy) out.energy = repulsion.energy(r);
     }
     return s;
   }

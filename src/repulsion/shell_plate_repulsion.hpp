@@ -17,8 +17,8 @@ struct RepulsionPair {
   double cutoff_sq() const { return law.cutoff() * law.cutoff(); }
   double pair(const Owner&, std::uint32_t, const Vec3&, double r_sq, PairExtras& out) const {
     const double r = std::sqrt(r_sq);
-    out.stiffness = std::abs(law.stiffness(r));
-    out.energy = law.energy(r);
+    if (out.want_stiffness) out.stiffness = std::abs(law.stiffness(r));
+    if (out.want_energy) out.energy = law.energy(r);
     return law.force_over_r(r);
   }
 };
