@@ -11,19 +11,17 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "file_support.hpp"
 #include "io/hdf5_file.hpp"
 #include "io/run_file_layout.hpp"
 #include "run/run_scene.hpp"
 
 using namespace capsim;
+using test::fresh_dir;
+using test::slurp;
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
 // Per process: ctest runs each test in its own process, possibly in parallel.
 fs::path temp(const std::string& name) {

@@ -13,20 +13,18 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
+#include "file_support.hpp"
 #include "io/hdf5_file.hpp"
 #include "io/run_file_layout.hpp"
 #include "simulation/simulation.hpp"
 #include "test_support.hpp"
 
 using namespace capsim;
+using test::fresh_dir;
+using test::slurp;
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
 // Steps until the guard fires; the report, or a failure if it never does.
 BlowUpReport step_until_blow_up(Simulation& sim, int max_steps) {

@@ -8,28 +8,16 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "file_support.hpp"
 #include "io/hdf5_file.hpp"
 #include "io/run_file_layout.hpp"
 #include "io/run_file_writer.hpp"
 #include "run/run_scene.hpp"
 
 using namespace capsim;
+using test::fresh_dir;
+using test::slurp;
 namespace fs = std::filesystem;
-
-namespace {
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::path(testing::TempDir()) / name;
-  fs::remove_all(d);
-  return d;
-}
-
-}  // namespace
 
 TEST(RunOutput, WritesAllFilesWithUnitsAndResolvedConfig) {
   const fs::path dir = fresh_dir("capsim_out");

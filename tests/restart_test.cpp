@@ -11,6 +11,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "file_support.hpp"
 #include "io/checkpoint.hpp"
 #include "io/hdf5_file.hpp"
 #include "io/run_file_layout.hpp"
@@ -18,20 +19,11 @@
 #include "test_support.hpp"
 
 using namespace capsim;
+using test::fresh_dir;
+using test::slurp;
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::path(testing::TempDir()) / name;
-  fs::remove_all(d);
-  return d;
-}
 
 // Exit status of a capsim command line (stderr to `err`).
 int run_capsim(const std::string& args, const fs::path& err) {
