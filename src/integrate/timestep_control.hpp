@@ -1,7 +1,8 @@
 #pragma once
 // Stability limits of the active terms, and the adaptive step built from them:
-//   acoustic   h / (c0 + v_max)                   (fluid present)
-//   viscous    h^2 / (8 nu)                       (fluid present, nu > 0)
+//   acoustic   h / (c + v_max), c = c0 max(1, (rho_max/rho0)^3)   (fluid present; c is the
+//              Tait sound speed at the densest fluid particle, c0 (rho/rho0)^3, never below c0)
+//   viscous    h^2 / (8 nu), nu = alpha h c0 / 8   (fluid present, alpha > 0: the artificial viscosity's)
 //   stiffness  2 / omega_max, omega_max^2 <= max_i 2 S_i / m_i   (Gershgorin bound;
 //              S_i = sum of pair/bond stiffnesses on particle i; bonds, repulsion, walls)
 //   force      sqrt(h / a_max)
