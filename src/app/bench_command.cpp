@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "app/command_checks.hpp"
+#include "app/omp_wait_defaults.hpp"
 #include "capsim/version.hpp"
 #include "common/error.hpp"
 #include "simulation/simulation.hpp"
@@ -149,8 +150,8 @@ int bench_main(int argc, char** argv) {
   const std::vector<BenchScene> scenes =
       builtin ? builtin_scenes() : std::vector<BenchScene>{{scene.empty() ? "defaults" : scene, scene, sets}};
   if (!json)
-    std::printf("capsim %s bench: %ld steps after %ld warm-up, median of %d; flags: %s\n", kVersion, steps, warmup,
-                repeats, CAPSIM_CXX_FLAGS);
+    std::printf("capsim %s bench: %ld steps after %ld warm-up, median of %d; flags: %s; OpenMP wait: %s\n", kVersion,
+                steps, warmup, repeats, CAPSIM_CXX_FLAGS, omp_wait_setting().c_str());
   omp_set_dynamic(0);
   for (const auto& s : scenes)
     for (int t : thread_counts) {
@@ -160,6 +161,7 @@ int bench_main(int argc, char** argv) {
       nlohmann::json j = summarize(s, t, runs);
       j["build_flags"] = CAPSIM_CXX_FLAGS;
       j["capsim_version"] = kVersion;
+      j["omp_wait"] = omp_wait_setting();
       if (json)
         std::printf("%s\n", j.dump().c_str());
       else

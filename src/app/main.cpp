@@ -12,6 +12,7 @@
 #include "app/bench_command.hpp"
 #include "app/command_checks.hpp"
 #include "app/design_command.hpp"
+#include "app/omp_wait_defaults.hpp"
 #include "capsim/version.hpp"
 #include "common/error.hpp"
 #include "common/exit_status.hpp"
@@ -67,8 +68,9 @@ int cmd_run(int argc, char** argv) {
       "set", po::value(&o.overrides)->composing(), "override a key: section.key=value")(
       "output,o", po::value(&o.output_dir), "output directory")(
       "restart", po::value(&o.restart_dir), "continue the run in this output directory from its checkpoint")(
-      "threads", po::value(&o.threads), "OpenMP threads")("overwrite", po::bool_switch(&o.overwrite),
-                                                          "replace the run that OUTDIR already holds")(
+      "threads", po::value(&o.threads),
+      "OpenMP threads (default: OMP_NUM_THREADS, else the cores the load average leaves free)")(
+      "overwrite", po::bool_switch(&o.overwrite), "replace the run that OUTDIR already holds")(
       "quiet,q", po::bool_switch(&o.quiet), "no progress output")("crash-after-steps", po::value(&o.crash_after_steps),
                                                                   "tests only: exit abruptly after this step");
   const po::variables_map vm = parse(argc, argv, opts);
@@ -158,6 +160,8 @@ int dispatch(const std::string& cmd, int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Re-executes this binary once with capsim's OpenMP wait default unless the user chose one.
+  apply_omp_wait_defaults(argv);
   if (argc < 2) {
     std::fputs(kUsage, stderr);
     return exit_status::kBadInput;
