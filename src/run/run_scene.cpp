@@ -7,6 +7,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -24,6 +25,7 @@
 #include "io/run_file_layout.hpp"
 #include "io/run_file_writer.hpp"
 #include "io/xdmf_writer.hpp"
+#include "run/default_threads.hpp"
 #include "run/progress.hpp"
 #include "run/run_outputs.hpp"
 
@@ -37,6 +39,19 @@ using Clock = std::chrono::steady_clock;
 constexpr int kCrashExitCode = 128 + SIGKILL;
 
 std::string signal_name(int sig) { return sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : std::to_string(sig); }
+
+// A new run's thread count: --threads, else OMP_NUM_THREADS, else what the load leaves free
+// (run/default_threads.hpp), said on stderr since it is not the user's choice.
+int new_run_threads(const RunOptions& options) {
+  if (options.threads > 0) return options.threads;
+  const char* env = std::getenv("OMP_NUM_THREADS");
+  if (env != nullptr && *env != '\0') return omp_get_max_threads();
+  const int cores = omp_get_num_procs();
+  const std::optional<double> load = load_average();
+  const int threads = default_threads(cores, load);
+  if (!options.quiet) std::fprintf(stderr, "%s\n", default_threads_message(threads, cores, load).c_str());
+  return threads;
+}
 
 void use_threads(int threads) {
   omp_set_dynamic(0);
@@ -178,7 +193,7 @@ int run_scene(const RunOptions& options) {
   install_stop_handlers();
   if (!options.restart_dir.empty()) return restart_run(options);
   const SceneConfig config = load_scene_file(options.scene, options.overrides);
-  const int threads = options.threads > 0 ? options.threads : 1;
+  const int threads = new_run_threads(options);
   use_threads(threads);
   const fs::path dir(options.output_dir);
   const OutputFolder folder(dir, options.overwrite ? FolderUse::kOverwrite : FolderUse::kNewRun);

@@ -12,7 +12,8 @@ struct RunOptions {
   std::string scene;  // empty: built-in defaults (the validation scene)
   std::vector<std::string> overrides;
   std::string output_dir = "out";
-  int threads = 0;  // 0: 1 for a new run, the checkpoint's count for a restart
+  int threads = 0;  // 0: OMP_NUM_THREADS or the free cores (run/default_threads.hpp) for a new run, the checkpoint's
+                    // count for a restart
   bool quiet = false;
   bool overwrite = false;               // --overwrite: replace the run OUTDIR already holds
   std::string restart_dir;              // --restart OUTDIR: continue that run from its checkpoint
