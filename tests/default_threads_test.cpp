@@ -1,10 +1,10 @@
 // The thread count of a new run without --threads (run/default_threads.hpp): the cores the load
 // average leaves free, at least 1, at most the cores.
+#include "run/default_threads.hpp"
+
 #include <gtest/gtest.h>
 
 #include <limits>
-
-#include "run/default_threads.hpp"
 
 using capsim::default_threads;
 

@@ -1,6 +1,8 @@
 // capsim's OpenMP wait default (app/omp_wait_defaults.hpp): the re-executed process runs with
 // GOMP_SPINCOUNT set when the user set nothing, and a user's OMP_WAIT_POLICY or GOMP_SPINCOUNT wins.
 // The bench's JSON reports the environment the process (and so libgomp, which read it at load) had.
+#include "app/omp_wait_defaults.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -9,8 +11,6 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
-
-#include "app/omp_wait_defaults.hpp"
 
 namespace fs = std::filesystem;
 

@@ -4,8 +4,9 @@
 //
 // libgomp's default spins ~300,000 iterations (a few ms) in a barrier before sleeping. When another
 // process holds the second core, the waiting thread spins through most of its time slice while its
-// partner is descheduled: a 2-thread run then costs ~3x the CPU time of an idle one. A short spin
-// keeps the idle speed and sleeps soon under load.
+// partner is descheduled: a 2-thread bench then costs 1.9x the CPU time of an idle one (2 cores,
+// one busy process). 1000 iterations cost 1.06x, at the idle ms/step of libgomp's default
+// (scripts/bench_under_load.py).
 //
 // libgomp reads these variables in its constructor, before main(), so setting them in main() is too
 // late: apply_omp_wait_defaults() sets GOMP_SPINCOUNT and re-executes /proc/self/exe with the same
