@@ -171,7 +171,7 @@ std::size_t Simulation::compute_forces(std::uint32_t terms, const BondBreakRule*
 }
 
 PlateLoads Simulation::plate_loads(const TermReport& report) const {
-  if (config_.plates.model == PlateModel::Wall) return report.wall_loads;
+  if (report.has_wall_loads) return report.wall_loads;
   const ParticleSystem& p = scene_.particles;
   PlateLoads loads;
   for (auto i = p.upper_plate.begin; i < p.upper_plate.end; ++i) {
