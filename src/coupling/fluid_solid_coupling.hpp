@@ -24,13 +24,15 @@ namespace capsim {
 // Pair evaluator of forces/pair_loop.hpp over the fluid_solid list (owner i
 // fluid, j solid): s = -m^2 (P_i/rho_i^2 + Pi_ij) dW/dr / r for r < h (virtual
 // particles on), plus Eq. 12's force_over_r for r < sigma.
+// Values and raw pointers, not references: the pair loop keeps them in registers.
 template <typename Kernel>
 struct CouplingPair {
-  const ParticleSystem& p;
-  const std::vector<Vec3>& v;  // m/s, velocity estimate (solids: their own)
-  const Kernel& w;
-  const ArtificialViscosity& visc;
-  const RepulsivePair& repulsion;
+  const double* density;   // kg/m^3, ParticleSystem::density
+  const double* pressure;  // Pa, ParticleSystem::pressure
+  const Vec3* v;           // m/s, velocity estimate (solids: their own)
+  Kernel w;
+  ArtificialViscosity visc;
+  RepulsivePair repulsion;
   double m;             // kg, fluid (and virtual) particle mass
   double c_sum;         // m/s, 2 c0
   double h_sq_virtual;  // m^2, h^2 with virtual particles, else 0 (only Eq. 12 acts)
@@ -43,9 +45,9 @@ struct CouplingPair {
     double rho;
     double p_over_rho_sq;
   };
-  Owner owner(const ParticleSystem& ps, std::uint32_t i) const {
-    const double rho = ps.density[i];
-    return {v[i], rho, ps.pressure[i] / (rho * rho)};
+  Owner owner(const ParticleSystem&, std::uint32_t i) const {
+    const double rho = density[i];
+    return {v[i], rho, pressure[i] / (rho * rho)};
   }
   double cutoff_sq() const { return std::max(h_sq_virtual, sigma_sq); }
   double pair(const Owner& o, std::uint32_t j, const Vec3& d, double r_sq, PairExtras& out) const {

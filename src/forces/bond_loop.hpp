@@ -7,11 +7,13 @@
 // accumulator tracks them. With ctx.breaking set, a bond longer than
 // ratio x r0 breaks now (recorded in the BondNetwork) and exerts no force:
 // breakage fused into the force pass. In parallel over contiguous blocks of the
-// bond list, each thread adding to both ends in its own buffer (reduced in
-// thread order, so a fixed thread count gives identical sums).
+// bond list (common/static_block.hpp), each thread adding to both ends in its own
+// buffer (reduced in thread order, so a fixed thread count gives identical sums).
 #include <cmath>
 #include <cstddef>
 
+#include "common/bool_dispatch.hpp"
+#include "common/static_block.hpp"
 #include "forces/force_accumulator.hpp"
 #include "forces/force_context.hpp"
 
@@ -30,46 +32,77 @@ struct BondDashpot {
   }
 };
 
+namespace bond_loop_detail {
+
+// What one thread's bond pass reads and writes, as locals: GCC then keeps the
+// pointers and parameters in registers, where through references it reloads
+// them after every force store (Eigen's packet stores may alias anything).
+struct ThreadArrays {
+  const Vec3* x;  // m
+  const Vec3* v;  // m/s, velocity estimate (the dashpot only)
+  BondNetwork::Arrays bond;
+  Vec3* f;        // N, this thread's force buffer
+  double* stiff;  // N/m, this thread's stiffness buffer
+};
+
+// The bonds [begin, end) of one thread, with the accumulator's options fixed at
+// compile time so that an untracked quantity costs nothing per bond.
+template <bool kDamped, bool kStiffness, bool kEnergy, typename Law>
+std::size_t bond_block(const ThreadArrays a, const Law law, const BondDashpot dashpot, const BondBreakRule* rule,
+                       BondNetwork& bonds, std::int64_t begin, std::int64_t end, double& energy) {
+  const bool breaking = rule != nullptr;
+  const double ratio_sq = breaking ? rule->ratio * rule->ratio : 0.0;
+  std::size_t broke = 0;
+  for (std::int64_t b = begin; b < end; ++b) {
+    if (a.bond.broken_step[b] >= 0) continue;
+    const std::uint32_t i = a.bond.i[b], j = a.bond.j[b];
+    const Vec3 d = a.x[i] - a.x[j];
+    const double r_sq = d.squaredNorm(), r0 = a.bond.r0[b];
+    // The network's own test, asked only of a bond that fails the same test done here on locals.
+    if (breaking && r_sq > ratio_sq * r0 * r0 &&
+        bonds.break_if_overstretched(static_cast<std::size_t>(b), r_sq, ratio_sq, rule->step, rule->time)) {
+      ++broke;
+      continue;
+    }
+    const double r = std::sqrt(r_sq);
+    double s = law.force_over_r(r, r0);
+    if constexpr (kDamped) s += dashpot.force_over_r(d, a.v[i] - a.v[j], r);
+    a.f[i] += s * d;
+    a.f[j] -= s * d;
+    if constexpr (kStiffness) {
+      const double k = law.stiffness(r, r0);
+      a.stiff[i] += k;
+      a.stiff[j] += k;
+    }
+    if constexpr (kEnergy) energy += law.energy(r, r0);
+  }
+  return broke;
+}
+
+}  // namespace bond_loop_detail
+
 // Returns the number of bonds that broke in this pass.
 template <typename Law>
 std::size_t add_bond_forces(const ForceContext& ctx, const Law& law, const BondDashpot& dashpot,
                             ForceAccumulator& acc) {
-  const ParticleSystem& p = ctx.particles;
+  using namespace bond_loop_detail;
   BondNetwork& bonds = ctx.bonds;
-  const auto& v = ctx.velocity_estimate;
   const auto n = static_cast<std::int64_t>(bonds.size());
   const BondBreakRule* rule = ctx.breaking;
-  const double ratio_sq = rule ? rule->ratio * rule->ratio : 0.0;
   OrderedSum energy;
   std::size_t broke = 0;
 #pragma omp parallel reduction(+ : broke)
   {
     const int t = ForceAccumulator::thread();
-    std::vector<Vec3>& f = acc.force.of(t);
-    std::vector<double>& stiff = acc.stiffness.of(t);
+    const ThreadArrays a{ctx.particles.position.data(), ctx.velocity_estimate.data(), bonds.arrays(),
+                         acc.force.of(t).data(), acc.stiffness.of(t).data()};
+    const StaticBlock block = static_block(n, t, omp_get_num_threads());
     double& e = energy.local();
-#pragma omp for schedule(static)
-    for (std::int64_t b = 0; b < n; ++b) {
-      if (!bonds.intact(b)) continue;
-      const std::uint32_t i = bonds.i(b), j = bonds.j(b);
-      const Vec3 d = p.position[i] - p.position[j];
-      const double r_sq = d.squaredNorm();
-      if (rule && bonds.break_if_overstretched(static_cast<std::size_t>(b), r_sq, ratio_sq, rule->step, rule->time)) {
-        ++broke;
-        continue;
-      }
-      const double r = std::sqrt(r_sq), r0 = bonds.r0(b);
-      double s = law.force_over_r(r, r0);
-      if (dashpot.gamma > 0) s += dashpot.force_over_r(d, v[i] - v[j], r);
-      f[i] += s * d;
-      f[j] -= s * d;
-      if (acc.track_stiffness) {
-        const double k = law.stiffness(r, r0);
-        stiff[i] += k;
-        stiff[j] += k;
-      }
-      if (acc.track_energy) e += law.energy(r, r0);
-    }
+    broke +=
+        with_flags(dashpot.gamma > 0, acc.track_stiffness, acc.track_energy, [&](auto damped, auto stiff, auto en) {
+          return bond_block<decltype(damped)::value, decltype(stiff)::value, decltype(en)::value>(
+              a, law, dashpot, rule, bonds, block.begin, block.end, e);
+        });
   }
   acc.potential_energy += energy.total();
   if (rule) bonds.count_new_breaks(broke);

@@ -24,31 +24,6 @@ struct ForceAccumulator {
   }
   static int thread() { return omp_get_thread_num(); }
 
-  // The per-thread views a pair loop body writes into.
-  struct ThreadView {
-    std::vector<Vec3>& force;
-    std::vector<double>& stiffness;
-    double& energy;
-  };
-
-  // Runs body(i, view) for every active particle i of `owners`, in parallel
-  // with a static schedule; returns the energy the bodies summed.
-  template <typename Body>
-  double for_each_owner(const ParticleSystem& p, IndexRange owners, Body&& body) {
-    OrderedSum energy;
-#pragma omp parallel
-    {
-      const int t = thread();
-      ThreadView view{force.of(t), stiffness.of(t), energy.local()};
-#pragma omp for schedule(static)
-      for (std::int64_t k = 0; k < std::int64_t(owners.size()); ++k) {
-        const auto i = owners.begin + static_cast<std::uint32_t>(k);
-        if (p.active[i]) body(i, view);
-      }
-    }
-    return energy.total();
-  }
-
   // Adds the other threads' buffers into the bound p.force and stiffness
   // (which the caller zeroed before the terms ran).
   void reduce(const ParticleSystem& p) {

@@ -36,6 +36,15 @@ class BondNetwork {
   std::uint32_t i(std::size_t b) const { return i_[b]; }
   std::uint32_t j(std::size_t b) const { return j_[b]; }
   double r0(std::size_t b) const { return r0_[b]; }
+  // The per-bond arrays as raw pointers, for the bond loop (forces/bond_loop.hpp) to keep in
+  // registers: Eigen's packet stores may alias anything reached through a reference.
+  struct Arrays {
+    const std::uint32_t* i;
+    const std::uint32_t* j;
+    const double* r0;                 // m
+    const std::int64_t* broken_step;  // < 0: intact
+  };
+  Arrays arrays() const { return {i_.data(), j_.data(), r0_.data(), broken_step_.data()}; }
   const std::vector<std::int64_t>& broken_step() const { return broken_step_; }
   const std::vector<double>& broken_time() const { return broken_time_; }  // s, -1 intact
   // Sets a bond's break record (restart, bonds of particles that left, tests).

@@ -10,7 +10,7 @@ namespace capsim {
 
 // Pair evaluator of forces/pair_loop.hpp: Eq. 12 for r < sigma.
 struct RepulsionPair {
-  const RepulsivePair& law;
+  RepulsivePair law;  // a copy, which the pair loop keeps in registers
   static constexpr bool kStiffness = true, kEnergy = true, kSkipZero = false;
   struct Owner {};
   Owner owner(const ParticleSystem&, std::uint32_t) const { return {}; }

@@ -13,7 +13,8 @@ void FluidForceTerm::add_forces(const ForceContext& ctx, ForceAccumulator& acc, 
   const ParticleSystem& p = ctx.particles;
   const double m = sph_.fluid_mass(), c_sum = 2.0 * sph_.eos().sound_speed();
   with_kernel(sph_.kernel(), [&](const auto& w) {
-    const FluidPair<std::decay_t<decltype(w)>> eval{p, ctx.velocity_estimate, w, sph_.viscosity(), m, c_sum};
+    const FluidPair<std::decay_t<decltype(w)>> eval{
+        p.density.data(), p.pressure.data(), ctx.velocity_estimate.data(), w, sph_.viscosity(), m, c_sum};
     add_pair_forces(p, ctx.neighbors.fluid_fluid(), p.fluid, eval, acc);
   });
 }

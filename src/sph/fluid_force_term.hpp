@@ -12,12 +12,14 @@
 namespace capsim {
 
 // Pair evaluator of forces/pair_loop.hpp over the fluid_fluid half list.
+// Values and raw pointers, not references: the pair loop keeps them in registers.
 template <typename Kernel>
 struct FluidPair {
-  const ParticleSystem& p;
-  const std::vector<Vec3>& v;  // m/s, velocity estimate
-  const Kernel& w;
-  const ArtificialViscosity& visc;
+  const double* density;   // kg/m^3, ParticleSystem::density
+  const double* pressure;  // Pa, ParticleSystem::pressure
+  const Vec3* v;           // m/s, velocity estimate
+  Kernel w;
+  ArtificialViscosity visc;
   double m;      // kg, fluid particle mass
   double c_sum;  // m/s, c_i + c_j = 2 c0
   static constexpr bool kStiffness = false, kEnergy = false, kSkipZero = false;
@@ -27,14 +29,14 @@ struct FluidPair {
     double p_over_rho_sq;  // P_i / rho_i^2
     double rho;
   };
-  Owner owner(const ParticleSystem& ps, std::uint32_t i) const {
-    return {v[i], ps.pressure[i] / (ps.density[i] * ps.density[i]), ps.density[i]};
+  Owner owner(const ParticleSystem&, std::uint32_t i) const {
+    return {v[i], pressure[i] / (density[i] * density[i]), density[i]};
   }
   double cutoff_sq() const { return w.support() * w.support(); }
   double pair(const Owner& o, std::uint32_t j, const Vec3& d, double r_sq, PairExtras&) const {
     const double g = w.gradient_over_r(std::sqrt(r_sq));
-    const double pi_ij = visc.pi((o.v - v[j]).dot(d), r_sq, c_sum, o.rho + p.density[j]);
-    const double pj = p.pressure[j] / (p.density[j] * p.density[j]);
+    const double pi_ij = visc.pi((o.v - v[j]).dot(d), r_sq, c_sum, o.rho + density[j]);
+    const double pj = pressure[j] / (density[j] * density[j]);
     return -m * m * (o.p_over_rho_sq + pj + pi_ij) * g;
   }
 };
