@@ -15,17 +15,23 @@ KickScan kick_and_scan(ParticleSystem& p, double half_dt, bool kick, const std::
   // "None" is the largest index: an OpenMP min reduction starts each thread's copy there.
   constexpr std::int64_t kNone = std::numeric_limits<std::int64_t>::max();
   std::int64_t bad = kNone;
+  // Raw arrays captured by value: through p, GCC reloads every pointer after each store.
+  Vec3* const vel = p.velocity.data();
+  const Vec3* const f = p.force.data();
+  const double *const mass = p.mass.data(), *const density = p.density.data(), *const stiff = stiffness.data();
+  const std::uint8_t* const active = p.active.data();
+  const Kind* const kind = p.kind.data();
 #pragma omp parallel reduction(max : v_sq, a_sq, omega_sq, rho) reduction(min : bad)
-  for_each_in_blocks({p.fluid, p.shell}, [&](std::uint32_t i) {
-    if (!p.active[i]) return;
-    const double m = p.mass[i];
-    if (kick) p.velocity[i] += (half_dt / m) * p.force[i];
-    const double s = p.velocity[i].squaredNorm();
+  for_each_in_blocks({p.fluid, p.shell}, [=, &v_sq, &a_sq, &omega_sq, &rho, &bad](std::uint32_t i) {
+    if (!active[i]) return;
+    const double m = mass[i];
+    if (kick) vel[i] += (half_dt / m) * f[i];
+    const double s = vel[i].squaredNorm();
     if (!(s <= speed_limit_sq) && i < bad) bad = i;
     v_sq = std::max(v_sq, s);
-    a_sq = std::max(a_sq, p.force[i].squaredNorm() / (m * m));
-    omega_sq = std::max(omega_sq, 2.0 * stiffness[i] / m);
-    if (p.kind[i] == Kind::Fluid) rho = std::max(rho, p.density[i]);
+    a_sq = std::max(a_sq, f[i].squaredNorm() / (m * m));
+    omega_sq = std::max(omega_sq, 2.0 * stiff[i] / m);
+    if (kind[i] == Kind::Fluid) rho = std::max(rho, density[i]);
   });
   return {v_sq, a_sq, omega_sq, rho, bad == kNone ? -1 : bad};
 }
@@ -34,14 +40,19 @@ KickScan kick_and_scan(ParticleSystem& p, double half_dt, bool kick, const std::
 
 void opening_kick_drift(ParticleSystem& p, double half_dt, double dt, std::vector<Vec3>& v_est) {
   v_est.resize(p.size());
+  // Raw arrays captured by value (see kick_and_scan).
+  Vec3 *const x = p.position.data(), *const vel = p.velocity.data(), *const ve = v_est.data();
+  const Vec3* const f = p.force.data();
+  const double* const mass = p.mass.data();
+  const std::uint8_t* const active = p.active.data();
 #pragma omp parallel
-  for_each_in_blocks({p.fluid, p.shell}, [&](std::uint32_t i) {
-    const Vec3 dv = (half_dt / p.mass[i]) * p.force[i];
-    if (p.active[i]) {
-      p.velocity[i] += dv;
-      p.position[i] += dt * p.velocity[i];
+  for_each_in_blocks({p.fluid, p.shell}, [=](std::uint32_t i) {
+    const Vec3 dv = (half_dt / mass[i]) * f[i];
+    if (active[i]) {
+      vel[i] += dv;
+      x[i] += dt * vel[i];
     }
-    v_est[i] = p.velocity[i] + dv;
+    ve[i] = vel[i] + dv;
   });
 }
 

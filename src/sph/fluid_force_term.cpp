@@ -14,7 +14,7 @@ void FluidForceTerm::add_forces(const ForceContext& ctx, ForceAccumulator& acc, 
   const double m = sph_.fluid_mass(), c_sum = 2.0 * sph_.eos().sound_speed();
   with_kernel(sph_.kernel(), [&](const auto& w) {
     const FluidPair<std::decay_t<decltype(w)>> eval{
-        p.density.data(), p.pressure.data(), ctx.velocity_estimate.data(), w, sph_.viscosity(), m, c_sum};
+        p.density.data(), sph_.pressure_over_rho_sq(), ctx.velocity_estimate.data(), w, sph_.viscosity(), m, c_sum};
     add_pair_forces(p, ctx.neighbors.fluid_fluid(), p.fluid, eval, acc);
   });
 }

@@ -15,9 +15,9 @@ namespace capsim {
 // Values and raw pointers, not references: the pair loop keeps them in registers.
 template <typename Kernel>
 struct FluidPair {
-  const double* density;   // kg/m^3, ParticleSystem::density
-  const double* pressure;  // Pa, ParticleSystem::pressure
-  const Vec3* v;           // m/s, velocity estimate
+  const double* density;        // kg/m^3, ParticleSystem::density
+  const double* p_over_rho_sq;  // m^5 / (kg s^2), P / rho^2 (SphFluid::pressure_over_rho_sq)
+  const Vec3* v;                // m/s, velocity estimate
   Kernel w;
   ArtificialViscosity visc;
   double m;      // kg, fluid particle mass
@@ -29,15 +29,12 @@ struct FluidPair {
     double p_over_rho_sq;  // P_i / rho_i^2
     double rho;
   };
-  Owner owner(const ParticleSystem&, std::uint32_t i) const {
-    return {v[i], pressure[i] / (density[i] * density[i]), density[i]};
-  }
+  Owner owner(const ParticleSystem&, std::uint32_t i) const { return {v[i], p_over_rho_sq[i], density[i]}; }
   double cutoff_sq() const { return w.support() * w.support(); }
   double pair(const Owner& o, std::uint32_t j, const Vec3& d, double r_sq, PairExtras&) const {
     const double g = w.gradient_over_r(std::sqrt(r_sq));
     const double pi_ij = visc.pi((o.v - v[j]).dot(d), r_sq, c_sum, o.rho + density[j]);
-    const double pj = pressure[j] / (density[j] * density[j]);
-    return -m * m * (o.p_over_rho_sq + pj + pi_ij) * g;
+    return -m * m * (o.p_over_rho_sq + p_over_rho_sq[j] + pi_ij) * g;
   }
 };
 

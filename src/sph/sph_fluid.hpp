@@ -6,6 +6,8 @@
 //   rho_i = sum_j m_j W(r_ij)                                   (self included)
 //   F_i   = -sum_j m_i m_j (P_i/rho_i^2 + P_j/rho_j^2 + Pi_ij) grad_i W(r_ij),  F_j = -F_i
 // grad_i W points from j to i times dW/dr < 0, so positive pressure repels.
+#include <vector>
+
 #include "common/thread_buffers.hpp"
 #include "config/scene_config.hpp"
 #include "forces/force_accumulator.hpp"
@@ -32,8 +34,11 @@ class SphFluid {
  public:
   SphFluid(const SphParams& params, int threads);
 
-  // Writes density and pressure of every active fluid particle.
+  // Writes density and pressure of every active fluid particle, and P / rho^2.
   void compute_density(const ForceContext& ctx);
+  // P_i / rho_i^2 (m^5 / (kg s^2)) of the last density pass, indexed by particle (fluid entries
+  // only): the pressure term of every SPH pair, once per particle instead of once per pair.
+  const double* pressure_over_rho_sq() const { return p_over_rho_sq_.data(); }
 
   const ForceKernel& kernel() const { return kernel_; }
   double support() const { return params_.support; }  // m
@@ -52,6 +57,7 @@ class SphFluid {
   ArtificialViscosity visc_;
   int threads_;
   ThreadBuffers<double> density_buffers_;  // thread 0's is p.density itself (bound at the first density pass)
+  std::vector<double> p_over_rho_sq_;      // m^5 / (kg s^2), a cache of the density pass, not state
 };
 
 }  // namespace capsim
