@@ -19,6 +19,11 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release")
   set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
+# sqrt and pow need not set errno (nothing here reads it after them): GCC then emits a bare
+# sqrtsd, without the branch and library call for negative arguments in every pair and bond.
+# The results are the same to the last bit.
+set(CAPSIM_MATH_FLAGS -fno-math-errno)
+add_compile_options(${CAPSIM_MATH_FLAGS})
 if(CAPSIM_WERROR)
   add_compile_options(-Werror)
 endif()
@@ -77,7 +82,7 @@ add_custom_target(capsim_layers ALL
 
 capsim_layer(capsim_base common config)
 target_include_directories(capsim_base PUBLIC src ${CMAKE_BINARY_DIR}/generated ${HDF5_INCLUDE_DIRS})
-target_compile_definitions(capsim_base PUBLIC CAPSIM_CXX_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE}")
+target_compile_definitions(capsim_base PUBLIC CAPSIM_CXX_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE} ${CAPSIM_MATH_FLAGS}")
 target_link_libraries(capsim_base PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen ${HDF5_LIBRARIES}
                       Boost::program_options nlohmann_json::nlohmann_json)
 capsim_layer(capsim_model particles neighbor kernels scene)

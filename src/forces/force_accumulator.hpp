@@ -6,6 +6,7 @@
 
 #include "common/ordered_sum.hpp"
 #include "common/thread_buffers.hpp"
+#include "particles/block_loops.hpp"
 #include "particles/particle_system.hpp"
 
 namespace capsim {
@@ -23,6 +24,19 @@ struct ForceAccumulator {
     stiffness.bind(threads, stiff, 0.0);
   }
   static int thread() { return omp_get_thread_num(); }
+
+  // Zeroes p.force and `stiff` (the bound destinations) before the terms add to them, in
+  // parallel over the kind blocks that the force passes split the same way, so each thread
+  // zeroes the lines its own passes then write (a serial fill was 7 % of a 2-thread step).
+  static void clear(ParticleSystem& p, std::vector<double>& stiff) {
+    Vec3* const f = p.force.data();
+    double* const k = stiff.data();
+#pragma omp parallel
+    for_each_in_blocks({p.fluid, p.shell, p.lower_plate, p.upper_plate}, [=](std::uint32_t i) {
+      f[i] = Vec3::Zero();
+      k[i] = 0.0;
+    });
+  }
 
   // Adds the other threads' buffers into the bound p.force and stiffness
   // (which the caller zeroed before the terms ran).

@@ -140,8 +140,7 @@ void Simulation::compute_forces(std::uint32_t terms) { compute_forces(terms, nul
 
 std::size_t Simulation::compute_forces(std::uint32_t terms, const BondBreakRule* breaking) {
   ParticleSystem& p = scene_.particles;
-  std::fill(p.force.begin(), p.force.end(), Vec3::Zero());
-  std::fill(stiffness_.begin(), stiffness_.end(), 0.0);
+  ForceAccumulator::clear(p, stiffness_);
   acc_.potential_energy = 0;
   const ForceContext ctx{p, velocity_estimate_, neighbors_, scene_.bonds, plate_.z(), scene_.plates.lower_z, breaking};
   auto chosen = [&](const ForceTerm& term) { return (terms & term.bit()) != 0; };
