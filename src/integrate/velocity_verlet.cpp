@@ -38,22 +38,30 @@ KickScan kick_and_scan(ParticleSystem& p, double half_dt, bool kick, const std::
 
 }  // namespace
 
-void opening_kick_drift(ParticleSystem& p, double half_dt, double dt, std::vector<Vec3>& v_est) {
+bool opening_kick_drift(ParticleSystem& p, double half_dt, double dt, std::vector<Vec3>& v_est,
+                        const DriftCheck& check) {
   v_est.resize(p.size());
   // Raw arrays captured by value (see kick_and_scan).
   Vec3 *const x = p.position.data(), *const vel = p.velocity.data(), *const ve = v_est.data();
   const Vec3* const f = p.force.data();
   const double* const mass = p.mass.data();
   const std::uint8_t* const active = p.active.data();
-#pragma omp parallel
-  for_each_in_blocks({p.fluid, p.shell}, [=](std::uint32_t i) {
+  // A reference of another size (lists not built yet) is no reference.
+  const bool checked = check.reference && check.reference->size() == p.size();
+  const Vec3* const x_ref = checked ? check.reference->data() : nullptr;
+  const double limit_sq = check.limit_sq;
+  int moved = 0;
+#pragma omp parallel reduction(| : moved)
+  for_each_in_blocks({p.fluid, p.shell}, [=, &moved](std::uint32_t i) {
     const Vec3 dv = (half_dt / mass[i]) * f[i];
     if (active[i]) {
       vel[i] += dv;
       x[i] += dt * vel[i];
+      if (x_ref && (x[i] - x_ref[i]).squaredNorm() > limit_sq) moved = 1;
     }
     ve[i] = vel[i] + dv;
   });
+  return moved != 0;
 }
 
 void plate_velocity_estimate(const ParticleSystem& p, double upper_plate_velocity, std::vector<Vec3>& v_est) {

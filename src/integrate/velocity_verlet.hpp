@@ -13,9 +13,19 @@
 
 namespace capsim {
 
+// The neighbour lists' rebuild test (neighbor/neighbor_lists.hpp) done in the drift
+// pass, on the positions it has just written: has an active particle moved more than
+// sqrt(limit_sq) from its reference position? No reference: no test.
+struct DriftCheck {
+  const std::vector<Vec3>* reference = nullptr;  // m, one entry per particle
+  double limit_sq = 0;                           // m^2
+};
+
 // v += dt/2 F/m; x += dt v; v_est = v + dt/2 F/m, the predicted v(t+dt) of the
 // velocity-dependent terms (the role of LAMMPS's vest). Plates are not touched.
-void opening_kick_drift(ParticleSystem& p, double half_dt, double dt, std::vector<Vec3>& v_est);
+// Returns whether a fluid or shell particle failed `check`.
+bool opening_kick_drift(ParticleSystem& p, double half_dt, double dt, std::vector<Vec3>& v_est,
+                        const DriftCheck& check = {});
 
 // Velocity estimate of the plate particles: at rest (lower), plate velocity (upper).
 void plate_velocity_estimate(const ParticleSystem& p, double upper_plate_velocity, std::vector<Vec3>& v_est);

@@ -82,13 +82,17 @@ void NeighborLists::build(const ParticleSystem& p) {
 }
 
 bool NeighborLists::needs_rebuild(const ParticleSystem& p) const {
-  const double limit_sq = 0.25 * plan_.skin * plan_.skin;
+  return needs_rebuild(p, {p.fluid, p.shell, p.lower_plate, p.upper_plate});
+}
+
+bool NeighborLists::needs_rebuild(const ParticleSystem& p, std::initializer_list<IndexRange> blocks) const {
+  const double limit_sq = rebuild_limit_sq();
   int moved = 0;
   // Raw arrays captured by value: through p, GCC reloads the pointers in every iteration.
   const Vec3 *const x = p.position.data(), *const x_ref = reference_.data();
   const std::uint8_t* const active = p.active.data();
 #pragma omp parallel reduction(| : moved)
-  for_each_in_blocks({p.fluid, p.shell, p.lower_plate, p.upper_plate}, [=, &moved](std::uint32_t i) {
+  for_each_in_blocks(blocks, [=, &moved](std::uint32_t i) {
     if (active[i] && (x[i] - x_ref[i]).squaredNorm() > limit_sq) moved = 1;
   });
   return moved != 0;

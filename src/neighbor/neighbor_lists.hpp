@@ -7,6 +7,8 @@
 // One sweep of the 27 neighbouring cells per owner fills all of its lists.
 // Rebuilt when some particle has moved more than half the skin.
 #include <array>
+#include <initializer_list>
+#include <vector>
 
 #include "neighbor/cell_grid.hpp"
 #include "neighbor/pair_list.hpp"
@@ -25,6 +27,10 @@ class NeighborLists {
   void configure(const NeighborPlan& plan, const ParticleSystem& p);
   void build(const ParticleSystem& p);
   bool needs_rebuild(const ParticleSystem& p) const;
+  // The same test for the particles of `blocks` only (the others tested elsewhere, as the
+  // drift pass of integrate/velocity_verlet.hpp does with rebuild_limit_sq()).
+  bool needs_rebuild(const ParticleSystem& p, std::initializer_list<IndexRange> blocks) const;
+  double rebuild_limit_sq() const { return 0.25 * plan_.skin * plan_.skin; }  // m^2, (skin / 2)^2
 
   const PairList& fluid_fluid() const { return ff_; }
   const PairList& fluid_solid() const { return fs_; }

@@ -91,9 +91,10 @@ void Simulation::deactivate_escaped() {
   }
 }
 
-void Simulation::refresh_neighbors() {
+void Simulation::refresh_neighbors(bool free_particles_moved) {
   const double t0 = omp_get_wtime();
-  if (neighbors_.needs_rebuild(scene_.particles)) {
+  const ParticleSystem& p = scene_.particles;
+  if (free_particles_moved || neighbors_.needs_rebuild(p, {p.lower_plate, p.upper_plate})) {
     deactivate_escaped();
     neighbors_.build(scene_.particles);
   }
@@ -104,7 +105,9 @@ void Simulation::step() {
   ParticleSystem& p = scene_.particles;
   const double t0 = omp_get_wtime();
   const double half = 0.5 * dt_;
-  opening_kick_drift(p, half, dt_, velocity_estimate_);
+  // The drift pass also makes the neighbour lists' rebuild test for the particles it moves.
+  const bool moved =
+      opening_kick_drift(p, half, dt_, velocity_estimate_, {&neighbors_.reference(), neighbors_.rebuild_limit_sq()});
   plate_.kick(half, loads_.upper, time_);
   plate_.drift(time_, dt_);
   move_upper_plate_particles();
@@ -119,7 +122,7 @@ void Simulation::step() {
   }
   times_.integrate += omp_get_wtime() - t0;
 
-  refresh_neighbors();
+  refresh_neighbors(moved);
   const BondBreakRule rule{config_.shell.break_ratio, step_, time_};
   const std::size_t broke = compute_forces(kAllTerms, &rule);
   if (broke > 0 && first_break_step_ < 0) {

@@ -80,7 +80,8 @@ class Simulation {
 
  private:
   NeighborPlan neighbor_plan() const;
-  void refresh_neighbors();
+  // Rebuilds the lists when a free particle moved too far (the drift pass tested them) or a plate did.
+  void refresh_neighbors(bool free_particles_moved);
   void deactivate_escaped();
   void move_upper_plate_particles();
   // The forces; with `breaking`, overstretched bonds break in the same pass (returns how many).
