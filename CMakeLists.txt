@@ -22,8 +22,9 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 # sqrt and pow need not set errno (nothing here reads it after them): GCC then emits a bare
 # sqrtsd, without the branch and library call for negative arguments in every pair and bond.
 # The results are the same to the last bit.
-set(CAPSIM_MATH_FLAGS -fno-math-errno)
+set(CAPSIM_MATH_FLAGS -fno-math-errno -fno-trapping-math)
 add_compile_options(${CAPSIM_MATH_FLAGS})
+string(REPLACE ";" " " CAPSIM_MATH_FLAGS_TEXT "${CAPSIM_MATH_FLAGS}")
 if(CAPSIM_WERROR)
   add_compile_options(-Werror)
 endif()
@@ -82,7 +83,7 @@ add_custom_target(capsim_layers ALL
 
 capsim_layer(capsim_base common config)
 target_include_directories(capsim_base PUBLIC src ${CMAKE_BINARY_DIR}/generated ${HDF5_INCLUDE_DIRS})
-target_compile_definitions(capsim_base PUBLIC CAPSIM_CXX_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE} ${CAPSIM_MATH_FLAGS}")
+target_compile_definitions(capsim_base PUBLIC CAPSIM_CXX_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE} ${CAPSIM_MATH_FLAGS_TEXT}")
 target_link_libraries(capsim_base PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen ${HDF5_LIBRARIES}
                       Boost::program_options nlohmann_json::nlohmann_json)
 capsim_layer(capsim_model particles neighbor kernels scene)
