@@ -21,6 +21,9 @@ class CellGrid {
   // Particles of cell c: sorted_[start_[c] .. start_[c+1]).
   std::uint32_t start(int c) const { return start_[c]; }
   std::uint32_t particle(std::uint32_t k) const { return sorted_[k]; }
+  // The same two arrays raw, for a sweep that keeps them in registers.
+  const std::uint32_t* starts() const { return start_.data(); }
+  const std::uint32_t* particles() const { return sorted_.data(); }
 
  private:
   Vec3 lo_ = Vec3::Zero();

@@ -106,7 +106,6 @@ void NeighborLists::sweep(const ParticleSystem& p, const Sweep& s) {
   const auto n_owners = static_cast<std::int64_t>(owners.size());
   for (PairList* list : s.lists)
     if (list) list->offset.assign(owners.size() + 1, 0);
-  const auto& dims = grid_.dims();
   const int threads = static_cast<int>(scratch_.size());
 #pragma omp parallel num_threads(threads)
   {
@@ -114,25 +113,46 @@ void NeighborLists::sweep(const ParticleSystem& p, const Sweep& s) {
     const std::int64_t k0 = n_owners * t / nt, k1 = n_owners * (t + 1) / nt;
     auto& local = scratch_[static_cast<std::size_t>(t)];
     for (auto& v : local) v.clear();
+    // Everything the candidate loop reads, as locals: through references GCC reloads each
+    // field after every push_back.
+    const Vec3* const x = p.position.data();
+    const std::uint8_t* const active = p.active.data();
+    const std::uint32_t *const start = grid_.starts(), *const sorted = grid_.particles();
+    const std::array<int, 3> dims = grid_.dims();
+    const double z_lo = s.no_candidates_z_lo, z_hi = s.no_candidates_z_hi;
+    struct Target {
+      bool on, half;
+      std::uint32_t begin, end;  // candidate range
+      double cutoff_sq;          // m^2
+      std::uint32_t* count;      // the list's offset array, row counts for now
+    };
+    Target target[2];
+    for (int l = 0; l < 2; ++l) {
+      const PairList* list = s.lists[l];
+      target[l] = {list != nullptr,     s.half[l],      s.candidates[l].begin,
+                   s.candidates[l].end, s.cutoff_sq[l], list ? s.lists[l]->offset.data() : nullptr};
+    }
     for (std::int64_t k = k0; k < k1; ++k) {
       const std::uint32_t i = owners.begin + static_cast<std::uint32_t>(k);
-      if (!p.active[i]) continue;
-      const Vec3 xi = p.position[i];
-      if (xi.z() > s.no_candidates_z_lo && xi.z() < s.no_candidates_z_hi) continue;
+      if (!active[i]) continue;
+      const Vec3 xi = x[i];
+      if (xi.z() > z_lo && xi.z() < z_hi) continue;
       const auto c = grid_.cell_of(xi);
       // The three cells along x of each (y, z) row are contiguous in the grid.
       const int x0 = std::max(0, c[0] - 1), x1 = std::min(dims[0] - 1, c[0] + 1);
       for (int z = std::max(0, c[2] - 1); z <= std::min(dims[2] - 1, c[2] + 1); ++z)
         for (int y = std::max(0, c[1] - 1); y <= std::min(dims[1] - 1, c[1] + 1); ++y) {
-          const std::uint32_t q_end = grid_.start(grid_.index(x1, y, z) + 1);
-          for (std::uint32_t q = grid_.start(grid_.index(x0, y, z)); q < q_end; ++q) {
-            const std::uint32_t j = grid_.particle(q);
-            const double r_sq = (p.position[j] - xi).squaredNorm();
+          const int row = (z * dims[1] + y) * dims[0];
+          const std::uint32_t q_end = start[row + x1 + 1];
+          for (std::uint32_t q = start[row + x0]; q < q_end; ++q) {
+            const std::uint32_t j = sorted[q];
+            const double r_sq = (x[j] - xi).squaredNorm();
             for (int l = 0; l < 2; ++l) {
-              if (!s.lists[l] || !s.candidates[l].contains(j) || (s.half[l] && j <= i)) continue;
-              if (r_sq < s.cutoff_sq[l]) {
+              const Target& g = target[l];
+              if (!g.on || j < g.begin || j >= g.end || (g.half && j <= i)) continue;
+              if (r_sq < g.cutoff_sq) {
                 local[l].push_back(j);
-                ++s.lists[l]->offset[k + 1];
+                ++g.count[k + 1];
               }
             }
           }
