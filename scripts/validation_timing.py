@@ -6,7 +6,11 @@ plate speed: the peak of the smoothed curve up to rupture, the smoothed curves
 before the first broken bond (not chaotic yet), and the raw rows.
 
   scripts/validation_timing.py [--capsim build/capsim] [--threads 2] [--out DIR]
-                               [--compare fixed quarter] [--end 0.75] [--reuse]
+                               [--compare fixed quarter] [--end 0.75] [--reuse] [--scene FILE]
+
+--scene runs another scene file than the literal validation scene, e.g. the
+best reading's paper/scenes/c0-1100-plate-1/validation.ini (issue 15's stiff
+fluid), with the same variants.
 
 The plates start at contact distance, so the whole run is "from first
 contact"; --end sets run.end_displacement (past rupture at 70 %). Compared:
@@ -35,11 +39,11 @@ VARIANTS = {
 }
 
 
-def run(capsim, name, threads, out, end, reuse=False):
+def run(capsim, name, threads, out, end, reuse=False, scene=SCENE):
     d = os.path.join(out, name)
     done = os.path.exists(os.path.join(d, rf.SUMMARY))
     sets = ["run.end_displacement=%g" % end, "output.frame_interval=1e-3"] + VARIANTS[name]
-    cmd = [capsim, "run", SCENE, "-o", d, "--threads", str(threads), "--quiet", "--overwrite"]
+    cmd = [capsim, "run", scene, "-o", d, "--threads", str(threads), "--quiet", "--overwrite"]
     for s in sets:
         cmd += ["--set", s]
     if not (reuse and done):
@@ -97,14 +101,15 @@ def main():
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--out", default="runs/validation-timing")
     ap.add_argument("--end", type=float, default=0.75)
+    ap.add_argument("--scene", default=SCENE, help="the scene file (default: paper/scenes/validation.ini)")
     ap.add_argument("--compare", nargs="*", default=["fixed", "quarter"], choices=["fixed", "quarter"])
     ap.add_argument("--reuse", action="store_true",
                     help="read a variant's finished run in --out instead of running it again "
                          "(e.g. the long fixed-dt run, or runs made in parallel at one thread each)")
     a = ap.parse_args()
-    results = {"adaptive": run(a.capsim, "adaptive", a.threads, a.out, a.end, a.reuse)}
+    results = {"adaptive": run(a.capsim, "adaptive", a.threads, a.out, a.end, a.reuse, a.scene)}
     for name in a.compare:
-        results[name] = run(a.capsim, name, a.threads, a.out, a.end, a.reuse)
+        results[name] = run(a.capsim, name, a.threads, a.out, a.end, a.reuse, a.scene)
     for name, (s, _, _) in results.items():
         print(f"{name:9s} steps {s['steps']:>9,d}  wall {s['wall_seconds']:8.1f} s  "
               f"rupture at {s['rupture_displacement']} with {s['rupture_force_N']} N; "
