@@ -4,6 +4,8 @@
 // thread order into the particle arrays.
 #include <omp.h>
 
+#include <initializer_list>
+
 #include "common/ordered_sum.hpp"
 #include "common/thread_buffers.hpp"
 #include "particles/block_loops.hpp"
@@ -25,14 +27,15 @@ struct ForceAccumulator {
   }
   static int thread() { return omp_get_thread_num(); }
 
-  // Zeroes p.force and `stiff` (the bound destinations) before the terms add to them, in
-  // parallel over the kind blocks that the force passes split the same way, so each thread
-  // zeroes the lines its own passes then write (a serial fill was 7 % of a 2-thread step).
-  static void clear(ParticleSystem& p, std::vector<double>& stiff) {
+  // Zeroes p.force and `stiff` (the bound destinations) of the particles of `blocks` before
+  // the terms add to them, in parallel over the kind blocks that the force passes split the
+  // same way, so each thread zeroes the lines its own passes then write (a serial fill was
+  // 7 % of a 2-thread step). The drift pass zeroes the free particles' own (integrate/).
+  static void clear(ParticleSystem& p, std::vector<double>& stiff, std::initializer_list<IndexRange> blocks) {
     Vec3* const f = p.force.data();
     double* const k = stiff.data();
 #pragma omp parallel
-    for_each_in_blocks({p.fluid, p.shell, p.lower_plate, p.upper_plate}, [=](std::uint32_t i) {
+    for_each_in_blocks(blocks, [=](std::uint32_t i) {
       f[i] = Vec3::Zero();
       k[i] = 0.0;
     });

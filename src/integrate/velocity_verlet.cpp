@@ -39,17 +39,18 @@ KickScan kick_and_scan(ParticleSystem& p, double half_dt, bool kick, const std::
 }  // namespace
 
 bool opening_kick_drift(ParticleSystem& p, double half_dt, double dt, std::vector<Vec3>& v_est,
-                        const DriftCheck& check) {
+                        const DriftExtras& extras) {
   v_est.resize(p.size());
   // Raw arrays captured by value (see kick_and_scan).
   Vec3 *const x = p.position.data(), *const vel = p.velocity.data(), *const ve = v_est.data();
-  const Vec3* const f = p.force.data();
+  Vec3* const f = p.force.data();
   const double* const mass = p.mass.data();
   const std::uint8_t* const active = p.active.data();
   // A reference of another size (lists not built yet) is no reference.
-  const bool checked = check.reference && check.reference->size() == p.size();
-  const Vec3* const x_ref = checked ? check.reference->data() : nullptr;
-  const double limit_sq = check.limit_sq;
+  const bool checked = extras.reference && extras.reference->size() == p.size();
+  const Vec3* const x_ref = checked ? extras.reference->data() : nullptr;
+  const double limit_sq = extras.limit_sq;
+  double* const stiff = extras.stiffness ? extras.stiffness->data() : nullptr;
   int moved = 0;
 #pragma omp parallel reduction(| : moved)
   for_each_in_blocks({p.fluid, p.shell}, [=, &moved](std::uint32_t i) {
@@ -60,6 +61,10 @@ bool opening_kick_drift(ParticleSystem& p, double half_dt, double dt, std::vecto
       if (x_ref && (x[i] - x_ref[i]).squaredNorm() > limit_sq) moved = 1;
     }
     ve[i] = vel[i] + dv;
+    if (stiff) {
+      f[i] = Vec3::Zero();
+      stiff[i] = 0.0;
+    }
   });
   return moved != 0;
 }

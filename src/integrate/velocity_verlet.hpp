@@ -13,19 +13,23 @@
 
 namespace capsim {
 
-// The neighbour lists' rebuild test (neighbor/neighbor_lists.hpp) done in the drift
-// pass, on the positions it has just written: has an active particle moved more than
-// sqrt(limit_sq) from its reference position? No reference: no test.
-struct DriftCheck {
+// What the drift pass also does while it holds each particle, so that the step
+// needs no pass of its own for them:
+// - the neighbour lists' rebuild test (neighbor/neighbor_lists.hpp) on the positions
+//   it has just written: has an active particle moved more than sqrt(limit_sq) from
+//   its reference position? No reference: no test;
+// - zeroing the force and the stiffness it has used, for the force terms that follow.
+struct DriftExtras {
   const std::vector<Vec3>* reference = nullptr;  // m, one entry per particle
   double limit_sq = 0;                           // m^2
+  std::vector<double>* stiffness = nullptr;      // N/m per particle: zeroed with p.force when set
 };
 
 // v += dt/2 F/m; x += dt v; v_est = v + dt/2 F/m, the predicted v(t+dt) of the
 // velocity-dependent terms (the role of LAMMPS's vest). Plates are not touched.
-// Returns whether a fluid or shell particle failed `check`.
+// Returns whether a fluid or shell particle failed the rebuild test of `extras`.
 bool opening_kick_drift(ParticleSystem& p, double half_dt, double dt, std::vector<Vec3>& v_est,
-                        const DriftCheck& check = {});
+                        const DriftExtras& extras = {});
 
 // Velocity estimate of the plate particles: at rest (lower), plate velocity (upper).
 void plate_velocity_estimate(const ParticleSystem& p, double upper_plate_velocity, std::vector<Vec3>& v_est);

@@ -105,9 +105,10 @@ void Simulation::step() {
   ParticleSystem& p = scene_.particles;
   const double t0 = omp_get_wtime();
   const double half = 0.5 * dt_;
-  // The drift pass also makes the neighbour lists' rebuild test for the particles it moves.
-  const bool moved =
-      opening_kick_drift(p, half, dt_, velocity_estimate_, {&neighbors_.reference(), neighbors_.rebuild_limit_sq()});
+  // The drift pass also makes the neighbour lists' rebuild test for the particles it moves,
+  // and zeroes their forces and stiffness for this step's force pass.
+  const bool moved = opening_kick_drift(p, half, dt_, velocity_estimate_,
+                                        {&neighbors_.reference(), neighbors_.rebuild_limit_sq(), &stiffness_});
   plate_.kick(half, loads_.upper, time_);
   plate_.drift(time_, dt_);
   move_upper_plate_particles();
@@ -124,7 +125,7 @@ void Simulation::step() {
 
   refresh_neighbors(moved);
   const BondBreakRule rule{config_.shell.break_ratio, step_, time_};
-  const std::size_t broke = compute_forces(kAllTerms, &rule);
+  const std::size_t broke = compute_forces(kAllTerms, &rule, true);
   if (broke > 0 && first_break_step_ < 0) {
     first_break_step_ = step_;
     first_break_displacement_ = displacement();
@@ -141,9 +142,12 @@ void Simulation::step() {
 
 void Simulation::compute_forces(std::uint32_t terms) { compute_forces(terms, nullptr); }
 
-std::size_t Simulation::compute_forces(std::uint32_t terms, const BondBreakRule* breaking) {
+std::size_t Simulation::compute_forces(std::uint32_t terms, const BondBreakRule* breaking, bool free_zeroed) {
   ParticleSystem& p = scene_.particles;
-  ForceAccumulator::clear(p, stiffness_);
+  if (free_zeroed)
+    ForceAccumulator::clear(p, stiffness_, {p.lower_plate, p.upper_plate});
+  else
+    ForceAccumulator::clear(p, stiffness_, {p.fluid, p.shell, p.lower_plate, p.upper_plate});
   acc_.potential_energy = 0;
   const ForceContext ctx{p, velocity_estimate_, neighbors_, scene_.bonds, plate_.z(), scene_.plates.lower_z, breaking};
   auto chosen = [&](const ForceTerm& term) { return (terms & term.bit()) != 0; };

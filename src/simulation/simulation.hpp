@@ -85,7 +85,8 @@ class Simulation {
   void deactivate_escaped();
   void move_upper_plate_particles();
   // The forces; with `breaking`, overstretched bonds break in the same pass (returns how many).
-  std::size_t compute_forces(std::uint32_t terms, const BondBreakRule* breaking);
+  // `free_zeroed`: the drift pass has already zeroed the fluid and shell forces and stiffness.
+  std::size_t compute_forces(std::uint32_t terms, const BondBreakRule* breaking, bool free_zeroed = false);
   // Loads on the plates after a pass: from an analytic-plate term, or summed over the plate particles.
   PlateLoads plate_loads(const TermReport& report) const;
   double& stage_time(Stage stage);  // the StageTimes bucket of a stage
