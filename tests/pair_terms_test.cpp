@@ -190,21 +190,27 @@ TEST(SphFluid, ViscosityConservesMomentumAndDamps) {
   std::normal_distribution<double> g(0.0, 0.1);
   s.finish(h);
   for (auto& v : s.vest) v = Vec3(g(rng), g(rng), g(rng));
-  SphFluid sph({h, 900.0, 1.0, 7.0, 0.01, 1e-15}, omp_get_max_threads());
   ForceContext ctx{s.p, s.vest, s.lists, s.no_bonds, 0, 0};
-  s.zero();
-  // Rest density everywhere: only viscosity acts.
-  sph.compute_density(ctx);
-  for (auto i = s.p.fluid.begin; i < s.p.fluid.end; ++i) s.p.pressure[i] = 0;
-  FluidForceTerm term(sph);
-  s.add(term);
-  s.acc.reduce(s.p);
+  // The viscous part alone: the forces with alpha = 7 minus those with alpha = 0 (same
+  // pressures; the force pass reads the density pass's P / rho^2, so the pressure cannot
+  // be edited in between).
+  auto forces = [&](double alpha) {
+    SphFluid sph({h, 900.0, 1.0, alpha, 0.01, 1e-15}, omp_get_max_threads());
+    s.zero();
+    sph.compute_density(ctx);
+    FluidForceTerm term(sph);
+    s.add(term);
+    s.acc.reduce(s.p);
+    return s.p.force;
+  };
+  const std::vector<Vec3> pressure_only = forces(0.0), with_viscosity = forces(7.0);
   Vec3 total = Vec3::Zero();
   double power = 0, scale = 0;
   for (std::size_t i = 0; i < s.p.size(); ++i) {
-    total += s.p.force[i];
-    power += s.p.force[i].dot(s.vest[i]);
-    scale += s.p.force[i].norm();
+    const Vec3 f = with_viscosity[i] - pressure_only[i];
+    total += f;
+    power += f.dot(s.vest[i]);
+    scale += f.norm();
   }
   EXPECT_GT(scale, 0.0);
   EXPECT_LT(total.norm(), 1e-12 * scale);
