@@ -43,14 +43,31 @@ struct ForceAccumulator {
 
   // Adds the other threads' buffers into the bound p.force and stiffness
   // (which the caller zeroed before the terms ran).
+  // Forces and stiffness in one loop (one pass and one barrier); each element is summed in
+  // thread order, as ThreadBuffers::reduce_into_target does.
   void reduce(const ParticleSystem& p) {
-    if (force.threads() == 1) return;
-    const std::size_t n = p.size();
-#pragma omp parallel
-    {
-      force.reduce_into_target(0, n);
-      if (track_stiffness) stiffness.reduce_into_target(0, n);
+    const int threads = force.threads();
+    if (threads == 1) return;
+    const auto n = static_cast<std::int64_t>(p.size());
+    const bool with_stiffness = track_stiffness;
+    std::vector<Vec3*> f(static_cast<std::size_t>(threads));
+    std::vector<double*> k(static_cast<std::size_t>(threads));
+    for (int t = 0; t < threads; ++t) {
+      f[static_cast<std::size_t>(t)] = force.of(t).data();
+      k[static_cast<std::size_t>(t)] = stiffness.of(t).data();
     }
+    Vec3* const* const fp = f.data();
+    double* const* const kp = k.data();
+#pragma omp parallel for schedule(static)
+    for (std::int64_t i = 0; i < n; ++i)
+      for (int t = 1; t < threads; ++t) {
+        fp[0][i] += fp[t][i];
+        fp[t][i] = Vec3::Zero();
+        if (with_stiffness) {
+          kp[0][i] += kp[t][i];
+          kp[t][i] = 0.0;
+        }
+      }
   }
 };
 
