@@ -29,8 +29,9 @@ struct ForceAccumulator {
 
   // Zeroes p.force and `stiff` (the bound destinations) of the particles of `blocks` before
   // the terms add to them, in parallel over the kind blocks that the force passes split the
-  // same way, so each thread zeroes the lines its own passes then write (a serial fill was
-  // 7 % of a 2-thread step). The drift pass zeroes the free particles' own (integrate/).
+  // same way, so each thread zeroes the lines its own passes then write (the serial fill it
+  // replaces was 1.5 % of the instructions, all on one core). The drift pass zeroes the free
+  // particles' own (integrate/).
   static void clear(ParticleSystem& p, std::vector<double>& stiff, std::initializer_list<IndexRange> blocks) {
     Vec3* const f = p.force.data();
     double* const k = stiff.data();
@@ -41,10 +42,9 @@ struct ForceAccumulator {
     });
   }
 
-  // Adds the other threads' buffers into the bound p.force and stiffness
-  // (which the caller zeroed before the terms ran).
-  // Forces and stiffness in one loop (one pass and one barrier); each element is summed in
-  // thread order, as ThreadBuffers::reduce_into_target does.
+  // Adds the other threads' buffers into the bound p.force and stiffness (which the
+  // caller zeroed before the terms ran): both in one loop, one pass and one barrier, each
+  // element summed in thread order as ThreadBuffers::reduce_into_target does.
   void reduce(const ParticleSystem& p) {
     const int threads = force.threads();
     if (threads == 1) return;
