@@ -10,10 +10,12 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <random>
 #include <set>
 #include <utility>
 
+#include "integrate/velocity_verlet.hpp"
 #include "simulation/simulation.hpp"
 #include "test_support.hpp"
 
@@ -240,6 +242,39 @@ TEST(NeighborLists, RebuildTriggerIsHalfTheSkinForEveryKind) {
     s.p.active[i] = 0;  // an inactive particle never asks for a rebuild
     EXPECT_FALSE(s.lists.needs_rebuild(s.p)) << kind_name(k);
   }
+}
+
+// The drift pass makes the rebuild test of the particles it moves (Simulation::step), and
+// zeroes their forces and stiffness: it must decide as needs_rebuild does, leave the plates
+// to needs_rebuild(p, plates), and zero nothing of the plates.
+TEST(NeighborLists, DriftPassMakesTheSameRebuildTestAsTheLists) {
+  for (Kind k : {Kind::Fluid, Kind::Shell})
+    for (const double travel : {0.499, 0.501}) {
+      Cloud s(5);
+      const std::uint32_t i = (k == Kind::Fluid ? s.p.fluid.begin : s.p.shell.begin) + 9;
+      const double dt = 1e-9;
+      s.p.velocity[i] = travel * s.c.skin / dt * Vec3(1, 2, -2) / 3.0;  // x moves by travel x skin
+      std::vector<Vec3> v_est;
+      std::vector<double> stiffness(s.p.size(), 1.0);
+      std::fill(s.p.force.begin(), s.p.force.end(), Vec3(0, 0, 1e-30));  // too small to move anything
+      const bool moved =
+          opening_kick_drift(s.p, 0.5 * dt, dt, v_est, {&s.lists.reference(), s.lists.rebuild_limit_sq(), &stiffness});
+      EXPECT_EQ(moved, travel > 0.5) << kind_name(k) << " " << travel;
+      EXPECT_EQ(moved, s.lists.needs_rebuild(s.p)) << kind_name(k) << " " << travel;
+      for (std::uint32_t j = 0; j < s.p.size(); ++j) {
+        const bool free = s.p.fluid.contains(j) || s.p.shell.contains(j);
+        EXPECT_EQ(s.p.force[j], free ? Vec3::Zero() : Vec3(0, 0, 1e-30)) << j;
+        EXPECT_EQ(stiffness[j], free ? 0.0 : 1.0) << j;
+      }
+    }
+  Cloud s(5);
+  const std::uint32_t i = s.p.upper_plate.begin + 9;
+  s.p.position[i] += 0.501 * s.c.skin * Vec3(0, 0, -1);
+  std::vector<Vec3> v_est;
+  EXPECT_FALSE(opening_kick_drift(s.p, 0.0, 0.0, v_est, {&s.lists.reference(), s.lists.rebuild_limit_sq()}))
+      << "the drift pass does not test the plates";
+  EXPECT_TRUE(s.lists.needs_rebuild(s.p, {s.p.lower_plate, s.p.upper_plate}));
+  EXPECT_FALSE(s.lists.needs_rebuild(s.p, {s.p.fluid, s.p.shell}));
 }
 
 TEST(NeighborLists, SameListsAtOneAndTwoThreads) {
