@@ -75,12 +75,18 @@ RUN_SETS := $(RES_SET) --set output.frame_interval=1e-5
 # Noise twins (DEVIATIONS.md D53, D61): NOISE=mass or NOISE=epsilon makes the stage again in
 # RUNDIR-noise-NAME and FIGDIR-noise-NAME with one input that every scene file states alike times
 # 1 + 1e-12 (scripts/noise_twin.py); `make noise-floor` makes both and their noise floor.
+# NOISE=threads2 is the thread-count twin: the same inputs at 2 threads a run.
 NOISE ?=
-ifneq ($(NOISE),)
+ifeq ($(NOISE),threads2)
+  NOISE_SET :=
+  override THREADS := 2
+else ifneq ($(NOISE),)
   NOISE_SET := $(shell $(PYTHON) -B scripts/noise_twin.py $(NOISE) || echo FAILED)
   ifeq ($(lastword $(NOISE_SET)),FAILED)
     $(error NOISE=$(NOISE): no noise twin of that name (scripts/noise_twin.py says why above))
   endif
+endif
+ifneq ($(NOISE),)
   RUNDIR   := $(RUNDIR)-noise-$(NOISE)
   FIGDIR   := $(FIGDIR)-noise-$(NOISE)
   REPORT   := $(REPORT)-noise-$(NOISE)
@@ -296,8 +302,18 @@ export READINGS
 
 readings: $(FIGDIR)/readings.md
 
-$(FIGDIR)/readings.md $(FIGDIR)/readings.tsv &: $(READING_SUMM) $(READING_DEPS) $(SCRIPTS)/claims.py $(COMMON) $(CLAIMDATA)
-	$(PY) $(SCRIPTS)/readings.py $(ARGS) --out $(FIGDIR)/readings
+# The readings of an earlier study that this one does not run (READINGS= a selection) enter the table
+# as recorded there (reference/readings-block0.tsv). At the paper's resolution the verdicts stand beside
+# the readings' noise floor (readings-noise below; READINGS_NOISE= leaves it out).
+RECORDED :=
+ifeq ($(MODE),full)
+  RECORDED := reference/readings-block0.tsv
+  READINGS_NOISE ?= $(FIGDIR)/readings-noise.json
+endif
+$(FIGDIR)/readings.md $(FIGDIR)/readings.tsv &: $(READING_SUMM) $(READING_DEPS) $(SCRIPTS)/claims.py $(COMMON) $(CLAIMDATA) \
+    $(RECORDED) $(READINGS_NOISE)
+	$(PY) $(SCRIPTS)/readings.py $(ARGS) $(if $(RECORDED),--recorded $(RECORDED)) $(if $(READINGS_NOISE),--noise $(READINGS_NOISE)) \
+	  --out $(FIGDIR)/readings
 
 # The literal reading is the paper stage's own run.
 $(RUNDIR)/readings/literal/%/summary.json: $(RUNDIR)/%/summary.json $(READING_DEPS)
@@ -317,6 +333,22 @@ $(RUNDIR)/readings/.sets/%: FORCE
 	@mkdir -p $(@D)
 	@$(PY) -c "import sys; sys.path.insert(0, '$(SCRIPTS)'); import readings; sys.stdout.write(readings.sets_stamp('$*'))" > $@.new
 	@if cmp -s $@.new $@; then rm -f $@.new; else mv -f $@.new $@; fi
+
+# The readings' noise floor (paper/PREREGISTRATION.md): twins of the validation and r_max = 1.03
+# capsules under the literal and the best reading, three inputs times 1 + 1e-12 at 1 thread and the
+# same inputs at 2 threads; scripts/readings_noise.py turns them into each claim's floor.
+NOISE_READINGS := literal $(PRESET)
+NOISE_CAPSULES := validation grid-kb4.67-rmax1.03
+NOISE_TWINS    := mass epsilon density
+twin_summ = $(foreach r,$(NOISE_READINGS),$(foreach c,$(NOISE_CAPSULES),$(RUNDIR)-noise-$(1)/readings/$(r)/$(c)/summary.json))
+base_summ = $(foreach r,$(NOISE_READINGS),$(foreach c,$(NOISE_CAPSULES) empty-shell,$(RUNDIR)/readings/$(r)/$(c)/summary.json))
+.PHONY: readings-noise readings-twins
+readings-noise: $(FIGDIR)/readings-noise.json
+readings-twins:
+	$(foreach t,$(NOISE_TWINS) threads2,$(MAKE) NOISE=$(t) $(call twin_summ,$(t)) &&) true
+$(FIGDIR)/readings-noise.json: $(call base_summ) $(SCRIPTS)/readings_noise.py $(SCRIPTS)/claims.py $(READING_DEPS) | readings-twins
+	$(PY) $(SCRIPTS)/readings_noise.py $(ARGS) --readings $(NOISE_READINGS) --twins $(NOISE_TWINS) \
+	  --threads-twin threads2 --out $@
 
 # --------------------------------------------------------------- clean
 clean:

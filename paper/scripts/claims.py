@@ -43,6 +43,7 @@ NEEDS = {
     "C13": (["validation"], "D2, D5"),
     "C14": (["validation"], "D5, D11"),
     "C15": (["validation"], "D7"),
+    "C16": (["validation"], "D7, D10"),
 }
 
 
@@ -139,7 +140,6 @@ def c_exponent(runs):
 HERTZ_POINTS = (0.05, 0.10)       # fractions of H0
 HERTZ_NU = (0.3, 0.5)             # the paper states no Poisson ratio: this bracket
 HERTZ_RADIUS = 15.5e-6            # m, the outer radius (Table 1: 31 um diameter)
-HERTZ_TOLERANCE = {"full": 0.25, "quick": 0.50}
 
 
 def hertz_force(E, nu, radius, approach):
@@ -148,10 +148,9 @@ def hertz_force(E, nu, radius, approach):
     return math.sqrt(2.0) / 3.0 * E / (1.0 - nu * nu) * math.sqrt(radius) * approach ** 1.5
 
 
-def hertz_check(run, E, mode):
+def hertz_check(run, E, tol):
     """C16 on one run: [(d, capsim's smoothed F(d), low edge, high edge)] at 5 and 10 % of H0, and whether
-    every point lies in [(1 - tol) F(nu = 0.3), (1 + tol) F(nu = 0.5)]."""
-    tol = HERTZ_TOLERANCE[mode]
+    every point lies in [(1 - tol) F(nu = 0.3), (1 + tol) F(nu = 0.5)] (tol: claim_tolerances.tsv)."""
     points, ok = [], True
     for d in HERTZ_POINTS:
         f = float(cr.smoothed_force(run.disp_percent / 100.0, run.force_N, d)[0])
@@ -160,6 +159,16 @@ def hertz_check(run, E, mode):
         points.append((d, f, lo, hi))
         ok &= lo <= f <= hi
     return points, bool(ok)
+
+
+def c_hertz(runs, E, tol):
+    """C16: the validation capsule's force at 5 and 10 % of H0 inside the Hertz band; the metric is the
+    force at 10 % over Hertz's with nu = 0.5 (1: Hertz's stiffer edge)."""
+    points, ok = hertz_check(runs["validation"], E, tol)
+    text = "; ".join("%s at %.0f %% (band %s-%s)" % (cr.mN(f), 100 * d, cr.mN(lo), cr.mN(hi))
+                     for d, f, lo, hi in points)
+    d, f, _, hi = points[-1]
+    return text, f / (hi / (1 + tol)), ok, "E = %.3g MPa, R = %.3g um" % (E / 1e6, 1e6 * HERTZ_RADIUS)
 
 
 def c_regions(runs):
@@ -238,12 +247,16 @@ FUNCS = {
     "C13": c_pressure_rises,
     "C14": c_pressure_falls,
     "C15": c_convention,
+    "C16": None,  # needs the paper's E and the band's width: evaluate() calls c_hertz
 }
 
 
 def evaluate(cid, claim, tol, runs, pv):
-    text, metric, extra, note = FUNCS[cid](runs)
     kind, t = tol["kind"], tol["tolerance"]
+    if cid == "C16":
+        text, metric, extra, note = c_hertz(runs, cr.paper_value(pv, claim["paper_value_ref"]), float(t))
+    else:
+        text, metric, extra, note = FUNCS[cid](runs)
     paper = None
     if claim["paper_value_ref"]:
         paper = cr.paper_value(pv, claim["paper_value_ref"])
@@ -283,6 +296,10 @@ def evaluate(cid, claim, tol, runs, pv):
     elif kind == "convention":
         ok = True
         tol_txt = "convention"
+    elif kind == "band":
+        ok = True  # the band test is the claim's own (extra)
+        diff = "-" if metric is None else "%.2f x Hertz (nu = 0.5) at 10 %%" % metric
+        tol_txt = "[%g x Hertz(nu = 0.3), %g x Hertz(nu = 0.5)] at 5 and 10 %%" % (1 - float(t), 1 + float(t))
     else:
         cr.die("claim_tolerances.tsv: unknown kind '%s' for %s" % (kind, cid))
     ok = bool(ok and extra)

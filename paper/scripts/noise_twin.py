@@ -3,6 +3,8 @@
 every scene file of the stage states with the same value, times 1 + 1e-12.
   mass     shell.particle_mass
   epsilon  repulsion.epsilon
+  density  fluid.rest_density (a third twin of the filled capsules' noise floor at the
+           paper's resolution; the empty shell's runs do not see it)
 (D53's second twin, the plate speed, differs between the literal scenes and
 the preset's, so one --set cannot perturb both; the repulsion energy can.)
 
@@ -16,7 +18,8 @@ import sys
 import capsim_runs as cr
 from convergence_points import NOISE_REL  # the same relative change as the study's noise repeats (D53)
 
-TWINS = {"mass": ("shell", "particle_mass"), "epsilon": ("repulsion", "epsilon")}
+TWINS = {"mass": ("shell", "particle_mass"), "epsilon": ("repulsion", "epsilon"),
+         "density": ("fluid", "rest_density")}
 HERE = os.path.dirname(os.path.abspath(__file__))
 
 

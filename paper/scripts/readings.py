@@ -47,9 +47,9 @@ CAPSULES = {"V": ["validation"], "B": ["grid-kb4.67-rmax1.03"], "E": ["empty-she
             "G": [n for n in cr.GRID_RUNS if n != "grid-kb4.67-rmax1.03"]}
 
 
-def readings():
-    """The readings of paper/readings.tsv, or those named in $READINGS (space-separated)."""
-    only = os.environ.get("READINGS", "").split()
+def readings(select=True):
+    """The readings of paper/readings.tsv, or (select) those named in $READINGS (space-separated)."""
+    only = os.environ.get("READINGS", "").split() if select else []
     out = []
     with open(TABLE) as f:
         for line in f:
@@ -172,6 +172,8 @@ def exponent_reason(results):
     for res in results:
         if res["rows"]["C10"]["result"] == "not run":
             continue
+        if res.get("recorded"):
+            continue
         k = cl.FUNCS["C10"](res["runs"])[1]
         if k is not None:
             (slow if plate_is_literal(res["reading"]) else fast).append(k)
@@ -207,7 +209,9 @@ def reading_runs(rundir, r):
     return runs
 
 
-def evaluate_reading(r, runs, claims, tols, pv):
+def evaluate_reading(r, runs, claims, tols, pv, noise=None):
+    """Every claim under reading R: claims.py's row, its verdict beside the noise floor (pass, FAIL or
+    unresolved) in 'result' and claims.py's own in 'result_alone'."""
     rows = {}
     for c in claims:
         cid = c["claim"]
@@ -216,8 +220,37 @@ def evaluate_reading(r, runs, claims, tols, pv):
             rows[cid] = {"claim": cid, "result": "not run", "capsim": "needs %s" % ", ".join(
                 n for n in need if n not in runs), "difference": "-"}
             continue
-        rows[cid] = cl.evaluate(cid, c, tols[cid], runs, pv)
+        row = cl.evaluate(cid, c, tols[cid], runs, pv)
+        if cid == "C16":
+            row["points"] = cl.hertz_check(runs["validation"], cr.paper_value(pv, c["paper_value_ref"]),
+                                           float(tols[cid]["tolerance"]))[0]
+        paper = cr.paper_value(pv, c["paper_value_ref"]) if c["paper_value_ref"] else None
+        row["result_alone"] = row["result"]
+        row["result"] = verdict(row, tols[cid], paper, noise, r)
+        rows[cid] = row
     return rows
+
+
+def recorded_results(path, have, claims):
+    """The readings an earlier study recorded (its readings.tsv) that this one has not evaluated: each
+    claim's pass/FAIL and the C1-C4 error as recorded, with no runs. Their claims this study adds
+    (C16) are 'not run'."""
+    if path is None:
+        return []
+    table = {r["name"]: r for r in readings(select=False)}
+    out = []
+    for row in cr.read_tsv(path):
+        name = row["reading"]
+        if name in have:
+            continue
+        if name not in table:
+            cr.die("%s: reading '%s' is not in paper/readings.tsv" % (path, name))
+        rows = {c["claim"]: {"claim": c["claim"], "result": row.get(c["claim"], "not run"),
+                             "capsim": "(recorded)", "difference": "-"} for c in claims}
+        out.append({"reading": table[name], "runs": {}, "rows": rows, "recorded": True, "paper": None,
+                    "passed": sum(v["result"] == "pass" for v in rows.values()),
+                    "error": float(row["c1_c4_error"]), "steps": int(row["steps"]), "cpu_s": float(row["cpu_s"])})
+    return out
 
 
 def total_error(rows, pv, claims):
@@ -256,18 +289,72 @@ def group_score(rows, groups, common):
     return score
 
 
-def error_floor(noise, reading, paper):
-    """The noise floor of a reading's C1-C4 error (sum of |floor / paper| of C1-C4) from a noise.json
-    of the readings' twins; None when it has none for the reading."""
+def floor_reading(r, noise):
+    """Whose twins give reading R's noise floor: its own when they were run; a block-1 reading on the
+    paper's plate and fluid, the literal reading's; a block-2 reading (the best fluid reading with a shell
+    reading), the best reading's; else none (paper/PREREGISTRATION.md)."""
     if noise is None:
         return None
+    have = {k.split("/", 1)[0] for k in noise["floors"]}
+    if r["name"] in have:
+        return r["name"]
+    if r["block"] == 1 and plate_is_literal(r) and "literal" in have:
+        return "literal"
+    if r["block"] == 2:
+        return next((x for x in have if x != "literal"), None)
+    return None
+
+
+def floor_of(noise, r, key):
+    """The floor entry of KEY (e.g. claims/C4/value) for reading R, or None when not measured."""
+    who = floor_reading(r, noise)
+    return None if who is None else noise["floors"].get("%s/%s" % (who, key))
+
+
+def error_floor(noise, r, paper):
+    """The noise floor of a reading's C1-C4 error (sum of |floor / paper| of C1-C4); None when it is not
+    measured or a twin disagrees in kind (a rupture in one, none in another)."""
     total = 0.0
     for cid in ("C1", "C2", "C3", "C4"):
-        fl = noise["floors"].get("%s/claims/%s/value" % (reading, cid))
+        fl = floor_of(noise, r, "claims/%s/value" % cid)
         if fl is None or fl.get("floor") is None:
             return None
         total += abs(fl["floor"] / paper[cid])
     return total
+
+
+def edges(row, tol, paper):
+    """The tolerance's edges a metric is judged against (empty for categories)."""
+    t = tol["tolerance"]
+    if tol["kind"] == "rel":
+        return [paper * (1 - float(t)), paper * (1 + float(t))]
+    if tol["kind"] == "abs":
+        return [paper - float(t), paper + float(t)]
+    if tol["kind"] in ("greater", "atleast") and not isinstance(row.get("value"), list):
+        return [float(t)]
+    return []
+
+
+def verdict(row, tol, paper, noise, r):
+    """pass, FAIL or unresolved: unresolved when the twins disagree on the claim's result or value in kind,
+    or its metric lies within its floor of a tolerance edge."""
+    if row["result"] == "not run" or noise is None:
+        return row["result"]
+    cid = row["claim"]
+    for key in ("claims/%s/result" % cid, "claims/%s/value" % cid):
+        fl = floor_of(noise, r, key)
+        if fl is not None and "unresolved" in fl:
+            return "unresolved"
+    fl = floor_of(noise, r, "claims/%s/value" % cid)
+    v = row.get("value")
+    if fl is not None and isinstance(v, float) and any(abs(v - e) <= fl["floor"] for e in edges(row, tol, paper)):
+        return "unresolved"
+    if cid == "C16":
+        for d, f, lo, hi in row.get("points", []):
+            fl = floor_of(noise, r, "hertz/force_at_%g" % d)
+            if fl is not None and ("unresolved" in fl or min(abs(f - lo), abs(f - hi)) <= fl["floor"]):
+                return "unresolved"
+    return row["result"]
 
 
 def rank(results, groups, noise=None):
@@ -281,7 +368,7 @@ def rank(results, groups, noise=None):
     margin = None
     if len(order) > 1:
         a, b = order[0], order[1]
-        fa, fb = (error_floor(noise, x["reading"]["name"], x["paper"]) for x in (a, b))
+        fa, fb = (error_floor(noise, x["reading"], x["paper"]) for x in (a, b))
         floor = None if fa is None or fb is None else fa + fb
         margin = {"score": a["score"] - b["score"], "error": b["error"] - a["error"], "error_floor": floor,
                   "resolved": a["score"] != b["score"] or (floor is not None and b["error"] - a["error"] > floor)}
@@ -325,32 +412,63 @@ def figure(results, out):
 
 def main():
     p = cr.common_args(__doc__, out_required=True)
-    p.add_argument("--noise", default=None, help="noise.json of the readings' twins (the ranking's noise floor)")
+    p.add_argument("--noise", default=None, help="readings-noise.json of the readings' twins (scripts/readings_noise.py)")
+    p.add_argument("--recorded", default=None, help="readings.tsv of an earlier study: the readings not run now")
     a = p.parse_args()
     cr.ensure_outdir(a.out)
     pv = cr.paper_values(a.ref)
     tols = cr.tolerances(a.ref, a.mode)
     claims = cr.claims(a.ref)
+    noise = rf.read_json(a.noise) if a.noise else None
+    paper = {c["claim"]: cr.paper_value(pv, c["paper_value_ref"]) for c in claims
+             if c["claim"] in ("C1", "C2", "C3", "C4")}
     results = []
     for r in readings():
         runs = reading_runs(a.runs, r)
-        rows = evaluate_reading(r, runs, claims, tols, pv)
+        rows = evaluate_reading(r, runs, claims, tols, pv, noise)
         for cid in ("C1", "C2", "C3", "C4"):
             rows[cid]["metric"] = cl.FUNCS[cid](runs)[1] if rows[cid]["result"] != "not run" else None
         steps, cpu = cost(runs, r)
         npass = sum(v["result"] == "pass" for v in rows.values())
-        paper = {c["claim"]: cr.paper_value(pv, c["paper_value_ref"]) for c in claims
-                 if c["claim"] in ("C1", "C2", "C3", "C4")}
         results.append({"reading": r, "runs": runs, "rows": rows, "passed": npass, "paper": paper,
                         "error": total_error(rows, pv, claims), "steps": steps, "cpu_s": cpu})
+    for res in recorded_results(a.recorded, {res["reading"]["name"] for res in results}, claims):
+        res["paper"] = paper
+        results.append(res)
     groups = claim_groups(a.ref)
-    noise = rf.read_json(a.noise) if a.noise and os.path.exists(a.noise) else None
     order, common, margin = rank(results, groups, noise)
     best = order[0]
-    write_tables(results, best, claims, a, ranking_lines(order, results, common, margin))
-    figure(results, a.out)
+    write_tables(results, best, claims, a, ranking_lines(order, results, common, margin) + group_lines(
+        results, groups, margin, order) + hertz_lines(results, a, tols))
+    figure([res for res in results if not res.get("recorded")], a.out)
     print("wrote %s.{md,tsv,json,png}: best reading %s (%d claims pass, C1-C4 error %.2f)"
           % (a.out, best["reading"]["name"], best["passed"], best["error"]))
+
+
+def group_lines(results, groups, margin, order):
+    """The answer in one table (REPORT.md opens with it): each claim group, the ranked readings that pass
+    all of its claims, and for a group no reading passes, why (the measured reason of the section below)."""
+    lines = ["## Claim groups: which readings pass", "",
+             "Each group of reference_data/claim_groups.tsv, the readings that pass every claim of it (verdicts "
+             "beside the noise floor: a claim within its floor of a tolerance edge is unresolved, not passed), "
+             "and the readings for which it is unresolved.", ""]
+    rows = []
+    for group, members in groups.items():
+        if group == "excluded":
+            continue
+        ran = [res for res in results if any(res["rows"][c]["result"] != "not run" for c in members)]
+        ok = [res["reading"]["name"] for res in ran if all(res["rows"][c]["result"] == "pass" for c in members)]
+        unres = [res["reading"]["name"] for res in ran
+                 if any(res["rows"][c]["result"] == "unresolved" for c in members)]
+        rows.append([group, ", ".join(members), "%d" % len(ran), ", ".join("`%s`" % n for n in ok) or "**none**",
+                     ", ".join("`%s`" % n for n in unres) or "-"])
+    lines += tb.markdown_table(["group", "claims", "readings that ran it", "pass", "unresolved"], rows)
+    if margin is not None:
+        lines += ["", ("Best by the pre-registered rule: **%s**." % order[0]["reading"]["name"]) if margin["resolved"]
+                  else "By the pre-registered rule the top two (`%s`, `%s`) are not separated by more than the noise "
+                       "floor (or it is not measured): no single best reading is named." % (
+                           order[0]["reading"]["name"], order[1]["reading"]["name"])]
+    return lines + [""]
 
 
 def ranking_lines(order, results, common, margin):
@@ -358,9 +476,10 @@ def ranking_lines(order, results, common, margin):
     lines = ["## Ranking by the pre-registered rule", "",
              "Rule: paper/PREREGISTRATION.md. Claims ranked (every ranked reading ran them; C15 and the grid's claims of readings without the "
              "grid left out): %s. Groups: reference_data/claim_groups.tsv." % ", ".join(common), ""]
-    lines += tb.markdown_table(["rank", "reading", "group score", "C1-C4 error", "block"], [
+    lines += tb.markdown_table(["rank", "reading", "group score", "C1-C4 error", "block", "runs"], [
         ["%d" % (k + 1), res["reading"]["name"], "%.2f" % res["score"], "%.2f" % res["error"],
-         "%d" % res["reading"]["block"]] for k, res in enumerate(order)])
+         "%d" % res["reading"]["block"], "recorded by an earlier study" if res.get("recorded") else "this study"]
+        for k, res in enumerate(order)])
     lines.append("")
     if margin is not None:
         a0, a1 = order[0]["reading"]["name"], order[1]["reading"]["name"]
@@ -378,23 +497,40 @@ def ranking_lines(order, results, common, margin):
     return lines + [""]
 
 
-def hertz_lines(results, a):
-    """C16 under each reading (reported, not ranked until its noise floor exists: PREREGISTRATION.md)."""
+def hertz_lines(results, a, tols):
+    """C16 under each reading, and beside it the empty shell's small-deflection stiffness against
+    Reissner's thin-shell law with the lattice's own E and thickness (a check that needs no paper)."""
+    import shell_theory as st
+    import theory_compare as tc
     E = cr.paper_value(cr.paper_values(a.ref), "youngs_modulus_E")
+    tol = float(tols["C16"]["tolerance"])
     rows = []
     for res in results:
         run = res["runs"].get("validation")
         if run is None:
             continue
-        points, ok = cl.hertz_check(run, E, a.mode)
+        points, ok = cl.hertz_check(run, E, tol)
+        empty = res["runs"].get("empty-shell")
+        ratio = "-"
+        if empty is not None:
+            lat = tc.lattice(empty)
+            d, f = empty.disp_percent, empty.force_N
+            sel = (d >= tc.FIT_WINDOW[0]) & (d <= tc.FIT_WINDOW[1])
+            if sel.sum() >= 3:
+                k = float(np.polyfit(d[sel] / 100.0 * empty.H0, f[sel], 1)[0])
+                ratio = "%.2f" % (k / st.reissner_force(lat["E"], lat["t"], lat["R"], tc.NU, 1.0))
         rows.append([res["reading"]["name"]] + ["%s in [%s, %s]" % (cr.mN(f), cr.mN(lo), cr.mN(hi))
-                                                for _, f, lo, hi in points] + ["pass" if ok else "FAIL"])
-    lines = ["## C16: the elastic region against Hertz (not ranked yet)", "",
-             "The validation capsule's force at 5 and 10 %% of H0 against Hertz between two plates with the "
+                                                for _, f, lo, hi in points] +
+                    [res["rows"]["C16"]["result"], ratio])
+    lines = ["## C16: the elastic region against Hertz, and the empty shell against Reissner", "",
+             "C16: the validation capsule's force at 5 and 10 %% of H0 against Hertz between two plates with the "
              "paper's E = %.3g MPa, R = 15.5 um, within [%.0f %% of nu = 0.3's, %.0f %% of nu = 0.5's] "
-             "(paper/PREREGISTRATION.md)." % (E / 1e6, 100 * (1 - cl.HERTZ_TOLERANCE[a.mode]),
-                                               100 * (1 + cl.HERTZ_TOLERANCE[a.mode])), ""]
-    return lines + tb.markdown_table(["reading", "F at 5 %", "F at 10 %", "C16"], rows) + [""]
+             "(paper/PREREGISTRATION.md). Reissner: the empty shell's stiffness dF/d(delta) over %g-%g %% of H0 "
+             "over Reissner's 2 E t^2 / (R sqrt(3 (1 - nu^2))) with the lattice's own E = 5 kb / dL, t (its "
+             "particle volume over the mid-surface) and nu = %g (docs/theory.md; for the quad-mesh sphere E = "
+             "5 kb / dL is the cubic lattice's relation, not derived for that mesh)." % (
+                 E / 1e6, 100 * (1 - tol), 100 * (1 + tol), tc.FIT_WINDOW[0], tc.FIT_WINDOW[1], tc.NU), ""]
+    return lines + tb.markdown_table(["reading", "F at 5 %", "F at 10 %", "C16", "empty shell / Reissner"], rows) + [""]
 
 
 def write_tables(results, best, claims, a, ranking):
@@ -404,13 +540,12 @@ def write_tables(results, best, claims, a, ranking):
              "group once, then the smallest C1-C4 error (sum of |capsim / paper - 1|). Best: **%s** (%s)." % (
                  best["reading"]["name"], best["reading"]["label"]),
              ""]
-    shown = {"pass": "pass", "FAIL": "FAIL", "not run": "-"}
+    shown = {"pass": "pass", "FAIL": "FAIL", "unresolved": "unres.", "not run": "-"}
     lines += tb.markdown_table(["reading"] + ids + ["passed", "C1-C4 error", "steps", "CPU s"], [
         [res["reading"]["name"]] + [shown[res["rows"][cid]["result"]] for cid in ids] +
         ["%d" % res["passed"], "%.2f" % res["error"], "%d" % res["steps"], "%.0f" % res["cpu_s"]]
         for res in results])
     lines += [""] + ranking
-    lines += hertz_lines(results, a)
     lines += ["## C1-C4 under each reading", ""]
     lines += tb.markdown_table(["reading", "C1 rupture % (paper 45)", "C2 breaking load (paper 0.54 mN)",
                                 "C3 rupture % (paper 54)", "C4 breaking load (paper 1.46 mN)"], [

@@ -30,11 +30,11 @@ class Hertz(unittest.TestCase):
     def test_band(self):
         E = 4.85e6
         mid = lambda d: cl.hertz_force(E, 0.4, cl.HERTZ_RADIUS, d * FakeRun.H0)
-        points, ok = cl.hertz_check(FakeRun(mid), E, "full")
+        points, ok = cl.hertz_check(FakeRun(mid), E, 0.25)
         self.assertTrue(ok)
         self.assertEqual([p[0] for p in points], [0.05, 0.10])
         low = lambda d: 0.3 * mid(d)  # capsim's shortfall of about 3 x
-        self.assertFalse(cl.hertz_check(FakeRun(low), E, "full")[1])
+        self.assertFalse(cl.hertz_check(FakeRun(low), E, 0.25)[1])
         self.assertTrue(math.isclose(points[1][1], mid(0.10), rel_tol=0.01))
 
 

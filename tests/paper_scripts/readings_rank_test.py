@@ -12,7 +12,8 @@ PAPER = {"C1": 0.45, "C2": 0.54e-3, "C3": 0.54, "C4": 1.46e-3}
 
 def reading(name, results, error, rank="ranked"):
     rows = {cid: {"result": res} for cid, res in results.items()}
-    return {"reading": {"name": name, "rank": rank, "block": 1}, "rows": rows, "error": error, "paper": PAPER}
+    return {"reading": {"name": name, "rank": rank, "block": 1, "sets": []}, "rows": rows, "error": error,
+            "paper": PAPER}
 
 
 def passes(**overrides):
@@ -28,7 +29,7 @@ class Rank(unittest.TestCase):
     def test_the_groups_file_covers_each_claim_once(self):
         seen = [c for members in self.groups.values() for c in members]
         self.assertEqual(len(seen), len(set(seen)))
-        self.assertEqual(set(seen), {"C%d" % k for k in range(1, 16)})
+        self.assertEqual(set(seen), {"C%d" % k for k in range(1, 17)})
         self.assertEqual(self.groups["excluded"], ["C15"])
 
     def test_linked_claims_count_once(self):
@@ -71,6 +72,51 @@ class Rank(unittest.TestCase):
         a = reading("a", passes(C1="pass"), 1.0)
         b = reading("b", passes(C1="pass"), 2.0)
         self.assertFalse(rd.rank([a, b], self.groups)[2]["resolved"])
+
+
+REL25 = {"kind": "rel", "tolerance": "0.25"}
+
+
+def row(cid, value, result):
+    return {"claim": cid, "value": value, "result": result}
+
+
+class Verdict(unittest.TestCase):
+    """A claim within its noise floor of a tolerance edge is unresolved, not passed or failed."""
+
+    def noise(self, who, cid, floor):
+        return {"floors": {"%s/claims/%s/value" % (who, cid): floor}}
+
+    def test_inside_the_floor_of_an_edge_is_unresolved(self):
+        r = {"name": "a", "block": 1, "sets": []}
+        n = self.noise("a", "C4", {"floor": 0.02e-3})
+        # paper 1.46 mN, band [1.095, 1.825] mN: 1.10 mN is 0.005 mN inside the lower edge
+        self.assertEqual(rd.verdict(row("C4", 1.10e-3, "pass"), REL25, 1.46e-3, n, r), "unresolved")
+        self.assertEqual(rd.verdict(row("C4", 1.40e-3, "pass"), REL25, 1.46e-3, n, r), "pass")
+        self.assertEqual(rd.verdict(row("C4", 0.30e-3, "FAIL"), REL25, 1.46e-3, n, r), "FAIL")
+
+    def test_twins_that_disagree_in_kind_leave_it_unresolved(self):
+        r = {"name": "a", "block": 1, "sets": []}
+        n = self.noise("a", "C3", {"unresolved": [0.69, None]})
+        self.assertEqual(rd.verdict(row("C3", 0.69, "FAIL"), REL25, 0.54, n, r), "unresolved")
+
+    def test_a_block_one_reading_on_the_paper_plate_takes_the_literal_floor(self):
+        n = self.noise("literal", "C4", {"floor": 1e-5})
+        n["floors"]["c0-1100-plate-1/claims/C4/value"] = {"floor": 2e-5}
+        plate = {"name": "shell-n1", "block": 1, "sets": ["shell.spring_constant=14"]}
+        fast = {"name": "x", "block": 1, "sets": ["plates.speed=1"]}
+        both = {"name": "y", "block": 2, "sets": ["plates.speed=1"]}
+        self.assertEqual(rd.floor_reading(plate, n), "literal")
+        self.assertIsNone(rd.floor_reading(fast, n))
+        self.assertEqual(rd.floor_reading(both, n), "c0-1100-plate-1")
+        self.assertIsNone(rd.floor_reading(plate, None))
+
+    def test_an_unresolved_value_leaves_the_error_floor_unmeasured(self):
+        r = {"name": "a", "block": 1, "sets": []}
+        n = {"floors": {"a/claims/%s/value" % c: {"floor": 0.01 * PAPER[c]} for c in PAPER}}
+        self.assertAlmostEqual(rd.error_floor(n, r, PAPER), 0.04)
+        n["floors"]["a/claims/C3/value"] = {"unresolved": [0.7, None]}
+        self.assertIsNone(rd.error_floor(n, r, PAPER))
 
 
 if __name__ == "__main__":
