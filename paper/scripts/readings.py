@@ -439,10 +439,52 @@ def main():
     order, common, margin = rank(results, groups, noise)
     best = order[0]
     write_tables(results, best, claims, a, ranking_lines(order, results, common, margin) + group_lines(
-        results, groups, margin, order) + hertz_lines(results, a, tols))
+        results, groups, margin, order) + force_gap_lines(results, a, tols) + hertz_lines(results, a, tols))
     figure([res for res in results if not res.get("recorded")], a.out)
     print("wrote %s.{md,tsv,json,png}: best reading %s (%d claims pass, C1-C4 error %.2f)"
           % (a.out, best["reading"]["name"], best["passed"], best["error"]))
+
+
+def force_gap_lines(results, a, tols):
+    """Where the paper's force is lost: per reading run now, the elastic force at 10 % of H0 against Hertz
+    with the paper's E, the validation capsule's breaking load (or its peak when it did not rupture)
+    against the paper's 1.46 mN, and the factor each moves from the literal reading."""
+    E = cr.paper_value(cr.paper_values(a.ref), "youngs_modulus_E")
+    tol = float(tols["C16"]["tolerance"])
+    fresh = [res for res in results if not res.get("recorded") and "validation" in res["runs"]]
+    lit = next((res for res in fresh if res["reading"]["name"] == "literal"), None)
+    if lit is None:
+        return []
+
+    def elastic(res):
+        pts = cl.hertz_check(res["runs"]["validation"], E, tol)[0]
+        d, f, _, hi = pts[-1]
+        return f, f / (hi / (1 + tol))
+
+    def load(res):
+        run = res["runs"]["validation"]
+        got = cl.breaking_load(run)[0]
+        return (got, "breaking load") if got is not None else (run.s("peak_force_N"), "peak, no rupture")
+
+    f_lit, _ = elastic(lit)
+    l_lit, _ = load(lit)
+    rows, best = [], None
+    for res in fresh:
+        f, ratio = elastic(res)
+        value, kind = load(res)
+        rows.append([res["reading"]["name"], res["reading"]["rank"], cr.mN(f), "%.2f" % ratio, "%.2f" % (f / f_lit),
+                     "%s (%s)" % (cr.mN(value), kind), "%.2f" % (value / 1.46e-3), "%.2f" % (value / l_lit)])
+        if res["reading"]["rank"] == "ranked" and (best is None or value > best[1]):
+            best = (res["reading"]["name"], value)
+    lines = ["## The force gap", "",
+             "Per reading run by this study: the validation capsule's force at 10 %% of H0 against Hertz between "
+             "two plates with the paper's E = %.3g MPa (nu = 0.5), and its breaking load against the paper's "
+             "1.46 mN, each also over the literal reading's. The literal capsule carries %s at 10 %% (%.2f x "
+             "Hertz) and %s at its breaking point; the largest load of a ranked reading is %s under `%s` "
+             "(%.2f x the paper's)." % (E / 1e6, cr.mN(f_lit), elastic(lit)[1], cr.mN(l_lit), cr.mN(best[1]),
+                                        best[0], best[1] / 1.46e-3), ""]
+    return lines + tb.markdown_table(["reading", "rank", "F at 10 %", "/ Hertz", "/ literal", "validation load",
+                                      "/ 1.46 mN", "/ literal"], rows) + [""]
 
 
 def group_lines(results, groups, margin, order):
@@ -519,7 +561,7 @@ def hertz_lines(results, a, tols):
             if sel.sum() >= 3:
                 k = float(np.polyfit(d[sel] / 100.0 * empty.H0, f[sel], 1)[0])
                 ratio = "%.2f" % (k / st.reissner_force(lat["E"], lat["t"], lat["R"], tc.NU, 1.0))
-        rows.append([res["reading"]["name"]] + ["%s in [%s, %s]" % (cr.mN(f), cr.mN(lo), cr.mN(hi))
+        rows.append([res["reading"]["name"]] + ["%s (band %s-%s)" % (cr.mN(f), cr.mN(lo), cr.mN(hi))
                                                 for _, f, lo, hi in points] +
                     [res["rows"]["C16"]["result"], ratio])
     lines = ["## C16: the elastic region against Hertz, and the empty shell against Reissner", "",

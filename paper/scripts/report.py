@@ -303,6 +303,31 @@ def readings_section(a):
     return L
 
 
+ANSWER_SECTIONS = ("## Claim groups: which readings pass", "## The force gap")
+
+
+def answer_section(a):
+    """REPORT.md's opening: the readings study's table of claim groups and its force-gap paragraph."""
+    table = os.path.join(a.figdir, "readings.md")
+    if not os.path.exists(table) and a.mode == "full":
+        table = READINGS_KEPT
+    if not os.path.exists(table):
+        return []
+    lines = read_md(table)
+    out = []
+    for heading in ANSWER_SECTIONS:
+        if heading not in lines:
+            continue
+        start = lines.index(heading) + 1
+        end = next((k for k in range(start, len(lines)) if lines[k].startswith("## ")), len(lines))
+        out += [heading.replace("## ", "## The answer: " if heading == ANSWER_SECTIONS[0] else "## ")] + \
+            lines[start:end]
+    if out:
+        out += ["Every claim under every reading: \"Which reading reproduces the paper\" below (`paper/%s/readings.md`)."
+                % a.figdir, ""]
+    return out
+
+
 def build_md(a, res, runs, pv):
     quick = a.mode == "quick"
     npass = sum(r["result"] == "pass" for r in res)
@@ -322,6 +347,7 @@ def build_md(a, res, runs, pv):
                  "test of the pipeline with its own, wider tolerances. It is not the reproduction; "
                  "`paper/REPORT.md` (the paper's resolution) is.")
         L.append("")
+    L += answer_section(a)
     L.append("## Summary")
     L.append("")
     L.append("**%d of %d claims pass** (%s tolerances, `reference_data/claim_tolerances.tsv`)."
