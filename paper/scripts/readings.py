@@ -572,7 +572,24 @@ def hertz_lines(results, a, tols):
              "particle volume over the mid-surface) and nu = %g (docs/theory.md; for the quad-mesh sphere E = "
              "5 kb / dL is the cubic lattice's relation, not derived for that mesh)." % (
                  E / 1e6, 100 * (1 - tol), 100 * (1 + tol), tc.FIT_WINDOW[0], tc.FIT_WINDOW[1], tc.NU), ""]
-    return lines + tb.markdown_table(["reading", "F at 5 %", "F at 10 %", "C16", "empty shell / Reissner"], rows) + [""]
+    lines += tb.markdown_table(["reading", "F at 5 %", "F at 10 %", "C16", "empty shell / Reissner"], rows) + [""]
+    return lines + kb_hertz_lines(results, E, tol)
+
+
+def kb_hertz_lines(results, E, tol):
+    """The calibrated kb-hertz reading's kb by its pre-registered rule, from the literal run, beside the
+    value its row in readings.tsv sets."""
+    lit = next((res for res in results if res["reading"]["name"] == "literal" and "validation" in res["runs"]), None)
+    row = next((res["reading"] for res in results if res["reading"]["name"] == "kb-hertz"), None)
+    if lit is None or row is None:
+        return []
+    run = lit["runs"]["validation"]
+    d, f, _, hi = cl.hertz_check(run, E, tol)[0][-1]
+    kb = run.kb * (hi / (1 + tol)) / f
+    used = [x.split("=", 1)[1] for x in row["sets"] if x.startswith("shell.spring_constant=")]
+    return ["`kb-hertz` (calibrated): kb = %.3g N/m x Hertz(%.0f %%, nu = 0.5) / F_literal(%.0f %%) = %.3g x %s / %s "
+            "= %.3g N/m by its rule; its row sets %s N/m." % (run.kb, 100 * d, 100 * d, run.kb, cr.mN(hi / (1 + tol)),
+                                                             cr.mN(f), kb, used[0] if used else "no kb"), ""]
 
 
 def write_tables(results, best, claims, a, ranking):
