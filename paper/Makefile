@@ -287,9 +287,16 @@ noise-floor: $(VALUES)
 	$(PY) $(SCRIPTS)/noise_floor.py --mode $(MODE) --base $(VALUES) \
 	  --twins $(FIGDIR)-noise-mass/values.json $(FIGDIR)-noise-epsilon/values.json --out $(REF_NOISE)
 
-reference: $(VALUES) $(REPORT).md
+# At the paper's resolution the floor comes from the readings' twins (scripts/stage_noise.py), not from
+# two more stages: `make reference` keeps it beside the values.
+reference: $(VALUES) $(REPORT).md $(if $(filter full,$(MODE)),$(FIGDIR)/readings-noise.json)
 	$(PY) $(SCRIPTS)/keep_reference.py --mode $(MODE) --figdir $(FIGDIR) --preset $(PRESET) \
 	  --report $(REPORT).md --runs $(RUNDIR) --preset-runs $(PRESETRUNS) --capsim $(CAPSIM) --out $(REFOUT)
+ifeq ($(MODE),full)
+	$(PY) $(SCRIPTS)/stage_noise.py --readings-noise $(FIGDIR)/readings-noise.json --values $(REF_VALUES) \
+	  --preset $(PRESET) --out $(REF_NOISE)
+	cp $(FIGDIR)/readings-noise.json $(FIGDIR)/readings-noise.md $(REFOUT)/$(MODE)/
+endif
 
 # ------------------------------------------------------------ readings
 # Which reading of the paper's gaps reproduces it (paper/readings.tsv,

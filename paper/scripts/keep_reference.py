@@ -6,7 +6,9 @@ Always: MODE/values.json (every table value and claim, scripts/reference_values.
 and MODE/provenance.md (the commit, the binary, the machine, the date, the
 runs' CPU time). At the paper's resolution also the report (reference/REPORT.md)
 with every image it shows (under reference/figures/, as the report links them,
-so they resolve in the repository) and the tables as Markdown and TSV.
+so they resolve in the repository), the tables as Markdown and TSV, and each run's
+observables.csv (reference/full/observables/{literal,PRESET}/RUN.csv, a few tens of kB each)
+so that a reviewer can plot the curves without running anything.
 
 usage: keep_reference.py --mode M --figdir D --preset P --report REPORT.md --runs R
                          --preset-runs PR --capsim CAPSIM --out reference
@@ -77,8 +79,20 @@ def small_png(src, dst, width=REFERENCE_WIDTH):
     im.quantize(colors=256, method=Image.Quantize.MEDIANCUT).save(dst, "PNG", optimize=True)
 
 
+def keep_observables(a):
+    """Each run's observables.csv beside the figures (the stage's and the preset's runs)."""
+    for label, rundir in (("literal", a.runs), (a.preset, a.preset_runs)):
+        dst = os.path.join(a.out, a.mode, "observables", label)
+        os.makedirs(dst, exist_ok=True)
+        for name in sorted(os.listdir(rundir)):
+            src = os.path.join(rundir, name, "observables.csv")
+            if os.path.isfile(src) and os.path.isfile(os.path.join(rundir, name, "summary.json")):
+                shutil.copyfile(src, os.path.join(dst, name + ".csv"))
+
+
 def keep_full(a):
     """The report and what it shows, under OUT with the report's own relative links."""
+    keep_observables(a)
     base = os.path.dirname(os.path.abspath(a.report))
     for img in report_images(a.report):
         if os.path.isabs(img) or img.startswith(".."):
