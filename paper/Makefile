@@ -249,7 +249,7 @@ REPORT_INPUTS += $(FIGDIR)/release.png $(PRESET_OUTPUTS)
 EXP_OUT := $(FIGDIR)/experiments
 REPORT_INPUTS += $(wildcard $(EXP_OUT)/theory.md)
 ifeq ($(QUICK),1)
-  REPORT_INPUTS += $(wildcard $(FIGDIR)/readings.md)
+  REPORT_INPUTS += $(wildcard $(FIGDIR)/readings.md) $(wildcard $(FIGDIR)/inverse.md)
 else ifneq ($(SKIP_READINGS),1)
   REPORT_INPUTS += $(FIGDIR)/readings.md
 endif
@@ -356,6 +356,24 @@ readings-twins:
 $(FIGDIR)/readings-noise.json: $(call base_summ) $(SCRIPTS)/readings_noise.py $(SCRIPTS)/claims.py $(READING_DEPS) | readings-twins
 	$(PY) $(SCRIPTS)/readings_noise.py $(ARGS) --readings $(NOISE_READINGS) --twins $(NOISE_TWINS) \
 	  --threads-twin threads2 --out $@
+
+# ------------------------------------------------------------ inverse reading
+# kb and r_max free (scripts/inverse.py): `capsim design` on each kb 4.67 capsule of the best reading,
+# the search at dL = 1.6 um (ten full-resolution runs a capsule would be about 1.5 CPU hours).
+INVERSE_SETS := --set lattice.spacing=1.6e-6 --set run.end_displacement=0.75
+INVERSE_ARGS := --free kb,r_max --tolerance 0.05 --jobs 2 --max-runs 10 --noise-runs 0 $(INVERSE_SETS)
+.PHONY: inverse
+inverse: $(FIGDIR)/inverse.md
+$(RUNDIR)/inverse/V/design.json: scenes/$(PRESET)/validation.ini $(RUNDIR)/.run-options
+	rm -rf $(@D) && mkdir -p $(dir $(@D))
+	$(CAPSIM) design $< --target-peak-force 1.46e-3 --target-displacement 0.54 $(INVERSE_ARGS) -o $(@D) || test -f $@
+$(RUNDIR)/inverse/B/design.json: scenes/$(PRESET)/grid-kb4.67-rmax1.03.ini $(RUNDIR)/.run-options
+	rm -rf $(@D) && mkdir -p $(dir $(@D))
+	$(CAPSIM) design $< --target-peak-force 0.54e-3 --target-displacement 0.45 $(INVERSE_ARGS) -o $(@D) || test -f $@
+$(FIGDIR)/inverse.md: $(RUNDIR)/inverse/V/design.json $(RUNDIR)/inverse/B/design.json $(SCRIPTS)/inverse.py
+	@mkdir -p $(@D)
+	$(PY) $(SCRIPTS)/inverse.py --design V=$(RUNDIR)/inverse/V/design.json B=$(RUNDIR)/inverse/B/design.json \
+	  --out $(FIGDIR)/inverse
 
 # --------------------------------------------------------------- clean
 clean:

@@ -296,6 +296,9 @@ def readings_section(a):
           "need the 3 x 3 grid, run for the literal reading and the readings whose runs are cheap enough "
           "(capsules G in `paper/readings.tsv`; \"-\": not run).", ""]
     L += body + [""]
+    inverse = os.path.join(a.figdir, "inverse.md")
+    if os.path.exists(inverse):
+        L += ["#" + l if l.startswith("## ") else l for l in read_md(inverse)] + [""]
     if os.path.exists(os.path.join(a.figdir, "readings.png")):
         L += ["![readings](%s/readings.png)" % a.figdir, "",
               "Force curves of the readings against the paper's two stated breaking points. PDF: "

@@ -28,5 +28,23 @@ class Floors(unittest.TestCase):
         self.assertEqual(d["r"], "differs: pass / FAIL")
 
 
+
+class StageFloors(unittest.TestCase):
+    """scripts/stage_noise.py: the stage's values take the twins' floor where the twins decide them, and
+    must be equal elsewhere."""
+
+    def test_mapping(self):
+        import stage_noise as sn
+        twins = {"literal/claims/C4/value": {"floor": 1e-5}, "P/claims/C3/value": {"unresolved": [0.5, None]}}
+        values = {"claims/C4/value": 1e-4, "claims/C5/value": True, "P/claims/C3/value": 0.5,
+                  "table2/validation/peak_force_N": 2e-4}
+        floors, n = sn.stage_floors(twins, values, "P")
+        self.assertEqual(n, 2)
+        self.assertEqual(floors["claims/C4/value"], {"floor": 1e-5})
+        self.assertEqual(floors["P/claims/C3/value"], {"unresolved": [0.5, None]})
+        self.assertEqual(floors["claims/C5/value"], {"floor": 0})
+        self.assertEqual(floors["table2/validation/peak_force_N"], {"floor": 0})
+
+
 if __name__ == "__main__":
     unittest.main()
