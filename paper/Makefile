@@ -251,7 +251,7 @@ REPORT_INPUTS += $(wildcard $(EXP_OUT)/theory.md)
 ifeq ($(QUICK),1)
   REPORT_INPUTS += $(wildcard $(FIGDIR)/readings.md) $(wildcard $(FIGDIR)/inverse.md)
 else ifneq ($(SKIP_READINGS),1)
-  REPORT_INPUTS += $(FIGDIR)/readings.md
+  REPORT_INPUTS += $(FIGDIR)/readings.md $(FIGDIR)/inverse.md
 endif
 
 report: $(REPORT).md
