@@ -2,33 +2,49 @@
 """Check that the repository's text stands alone: every cited deviation
 (D1, D5b, ...) is an entry of paper/DEVIATIONS.md, nothing cites notes or
 trackers outside the repository, no path of one machine (an absolute path
-under /home, /work, /root or /Users), and every repository path named in backticks or a Markdown
-link exists.
+under /home, /work, /root or /Users), every repository path named in the text
+exists, and paper/DEVIATIONS.md is in order (its contents list every entry).
 
   scripts/check_references.py [ROOT]
 
 ROOT defaults to the repository this script is in. The files checked are
 the tracked ones (`git ls-files`; all files when ROOT is not a git
-checkout) ending in .md, .md.in, .py, .tsv, .cpp, .hpp, .ini, .cmake or
-named CMakeLists.txt; link targets are checked in Markdown only (relative
-to the file's folder). A path counts as a repository path when its first
-component is a top-level folder of ROOT; a path that ROOT's .gitignore
-matches is a generated output (paper/REPORT.md, out/...) and is not
-required to exist. Upper-case components (OUTDIR, MODE), `*` and
-`{a,b}` stand for any name. Prints one line per finding
-(file:line: what) and exits 1 if there is any.
+checkout) ending in .md, .md.in, .py, .tsv, .cpp, .hpp, .ini, .cmake, .txt,
+.json, .sh or .cff, named Makefile, or starting with #! (the scripts without
+an ending). Paths are checked in backticks, and in Markdown also as bare words
+and as link targets (relative to the file's folder), a link's #fragment
+against the target's headings and explicit ids. A
+path counts as a repository path when its first component is a top-level
+folder of ROOT; a path that ROOT's .gitignore matches is a generated output
+(paper/REPORT.md, out/...) and is not required to exist. Upper-case
+components (OUTDIR, MODE), `*` and `{a,b}` stand for any name.
+
+paper/DEVIATIONS.md: an entry is a heading `### D<n>. Title` with
+`<a id="D<n>"></a>` on the line before, under one of its `## Part` headings;
+its `## Contents` lists every entry as `- [D<n>. Title](#D<n>)`, in the
+order of the file, with the heading's title; each entry of the part on
+deviations from the paper states **Paper**, **capsim**, **Measured effect**
+and **Test**, the test naming a file in backticks.
+
+Prints one line per finding (file:line: what) and exits 1 if there is any.
 """
 import fnmatch
+import itertools
 import os
 import re
 import subprocess
 import sys
 
-TEXT_ENDINGS = (".md", ".md.in", ".py", ".tsv", ".cpp", ".hpp", ".ini", ".cmake")
-TEXT_NAMES = ("CMakeLists.txt",)
+TEXT_ENDINGS = (".md", ".md.in", ".py", ".tsv", ".cpp", ".hpp", ".ini", ".cmake", ".txt", ".json", ".sh", ".cff")
+TEXT_NAMES = ("Makefile",)
 SKIP_DIRS = {".git", "__pycache__"}
 
-DEVIATION_HEADING = re.compile(r"^## (D\d+[a-z]?)\.", re.M)
+DEVIATIONS = "paper/DEVIATIONS.md"
+DEVIATION_HEADING = re.compile(r"^(#{2,3}) (D\d+[a-z]?)\. *(.*)$")
+ANCHOR = re.compile(r'^<a id="(D\d+[a-z]?)"></a>$')
+CONTENTS_LINE = re.compile(r"^\s*- \[(D\d+[a-z]?)\. (.*)\]\(#([^)]*)\)\s*$")
+DEVIATIONS_PART = "## Part 1."  # the part whose entries must state the paper's words, effect and test
+PART1_FIELDS = ("- **Paper**", "- **capsim**", "- **Measured effect**", "- **Test**")
 DEVIATION_CITE = re.compile(r"(?<![\w/.-])(D\d+[a-z]?)\b")
 # Notes kept outside the repository, and tracker numbers a reader cannot open; assembled so that this file
 # does not cite them itself.
@@ -39,6 +55,10 @@ OUTSIDE = [(re.compile(re.escape("MODEL" + "_NOTES")), "cites notes outside the 
 BACKTICKS = re.compile(r"`([^`\n]+)`")
 MD_LINK = re.compile(r"\]\(([^)\s]+)\)")
 PATH_TOKEN = re.compile(r"[A-Za-z0-9_.{},*+-]+(?:/[A-Za-z0-9_.{},*+-]*)+")
+# A bare path: a top-level folder and a file name with an ending (`paper/DEVIATIONS.md`, docs/model.md),
+# outside backticks and links; folders alone (src/io/) are too often words ("kb/dL") to check bare.
+BARE_PATH = re.compile(r"(?<![\w./~$-])((?:[A-Za-z0-9_.{},*+-]+/)+[A-Za-z0-9_{},*+-]+"
+                       r"\.[a-z][a-z0-9]{0,4}(?:\.in)?)(?![\w/])")
 PLACEHOLDER = re.compile(r"^[A-Z][A-Z0-9_]*(?=\.|$)")  # OUTDIR, MODE, NAME.png
 
 
@@ -57,8 +77,113 @@ def tracked_files(root):
     return files
 
 
-def is_text(path):
-    return path.endswith(TEXT_ENDINGS) or os.path.basename(path) in TEXT_NAMES
+def is_text(root, path):
+    if path.endswith(TEXT_ENDINGS) or os.path.basename(path) in TEXT_NAMES:
+        return True
+    if "." in os.path.basename(path):
+        return False
+    try:  # a script without an ending
+        with open(os.path.join(root, path), "rb") as f:
+            return f.read(2) == b"#!"
+    except OSError:
+        return False
+
+
+def deviation_entries(text):
+    """(line, level, id, title) of every entry heading of paper/DEVIATIONS.md."""
+    for lineno, line in enumerate(text.splitlines(), 1):
+        m = DEVIATION_HEADING.match(line)
+        if m:
+            yield lineno, m.group(1), m.group(2), m.group(3).strip()
+
+
+def check_deviations(text):
+    """Findings on the form of paper/DEVIATIONS.md: anchors, parts, contents, the fields of part 1."""
+    lines = text.splitlines()
+    found = []
+    entries = list(deviation_entries(text))
+    at = lambda n, what: found.append("%s:%d: %s" % (DEVIATIONS, n, what))
+    seen = {}
+    for n, level, d, title in entries:
+        if d in seen:
+            at(n, "%s is defined twice (first on line %d)" % (d, seen[d]))
+        seen.setdefault(d, n)
+        if level != "###":
+            at(n, "%s: an entry is a `### %s. Title` heading under a part" % (d, d))
+        before = next((lines[i].strip() for i in range(n - 2, -1, -1) if lines[i].strip()), "")
+        m = ANCHOR.match(before)
+        if not m or m.group(1) != d:
+            at(n, '%s has no anchor: put `<a id="%s"></a>` on the line above its heading' % (d, d))
+        if not any(l.startswith("## Part ") for l in lines[: n - 1]):
+            at(n, "%s is not under a `## Part` heading" % d)
+    # the contents: from "## Contents" to the next "## " heading
+    start = next((i for i, l in enumerate(lines) if l.strip() == "## Contents"), None)
+    if start is None:
+        at(1, "no `## Contents` section")
+        return found
+    end = next((i for i in range(start + 1, len(lines)) if lines[i].startswith("## ")), len(lines))
+    listed = []
+    for i in range(start + 1, end):
+        m = CONTENTS_LINE.match(lines[i])
+        if not m:
+            continue
+        d, title, frag = m.groups()
+        listed.append(d)
+        if frag != d:
+            at(i + 1, "contents: %s links to #%s, not #%s" % (d, frag, d))
+        if d not in seen:
+            at(i + 1, "contents: %s is not an entry" % d)
+            continue
+        heading = next(e for e in entries if e[2] == d)
+        if title != heading[3]:
+            at(i + 1, "contents: %s's title is not its heading's (%r)" % (d, heading[3]))
+    for n, _, d, title in entries:
+        if d not in listed:
+            at(n, "%s is not in the contents: add `- [%s. %s](#%s)` under its part" % (d, d, title, d))
+    order = [e[2] for e in entries if e[2] in listed]
+    if [d for d in listed if d in seen] != order:
+        at(start + 1, "contents: not in the order of the entries (%s)" % ", ".join(order))
+    # part 1: the paper's words, what capsim does, the measured effect, the test
+    p1 = next((i for i, l in enumerate(lines) if l.startswith(DEVIATIONS_PART)), None)
+    p2 = next((i for i in range((p1 or 0) + 1, len(lines)) if lines[i].startswith("## ")), len(lines))
+    if p1 is None:
+        at(1, "no `%s` part" % DEVIATIONS_PART)
+        return found
+    starts = [e for e in entries if p1 < e[0] - 1 < p2]
+    for k, (n, _, d, _) in enumerate(starts):
+        stop = starts[k + 1][0] - 1 if k + 1 < len(starts) else p2
+        body = lines[n:stop]
+        for field in PART1_FIELDS:
+            if not any(l.startswith(field) for l in body):
+                at(n, "%s (deviation from the paper) lacks `%s`" % (d, field))
+        j = next((j for j, l in enumerate(body) if l.startswith("- **Test**")), None)
+        if j is not None:
+            field = [body[j]] + list(itertools.takewhile(lambda l: l.startswith("  "), body[j + 1:]))
+            if not re.search(r"`tests/[^`]+`", " ".join(field)):
+                at(n, "%s: its **Test** names no `tests/...` file" % d)
+    return found
+
+
+def slug(heading):
+    """The anchor GitHub gives a Markdown heading."""
+    s = re.sub(r"[^\w\- ]", "", heading.strip().lower())
+    return s.replace(" ", "-")
+
+
+def anchors(path):
+    """Fragments a link into the Markdown file at path may name: heading slugs and explicit ids."""
+    try:
+        with open(path, encoding="utf-8") as f:
+            text = f.read()
+    except (OSError, UnicodeDecodeError):
+        return None
+    out = set(re.findall(r'<a (?:id|name)="([^"]+)"', text))
+    counts = {}
+    for m in re.finditer(r"^#{1,6} +(.*?) *#*$", text, re.M):
+        s = slug(m.group(1))
+        out.add(s if s not in counts else "%s-%d" % (s, counts[s]))
+        counts[s] = counts.get(s, 0) + 1
+    return out
 
 
 def ignore_patterns(root):
@@ -104,15 +229,19 @@ def _exists_one(root, path, all_paths):
 
 
 def path_candidates(text, markdown):
-    """(line, token, from_link) for every path-like token in backticks or (Markdown only) a link target."""
+    """(line, token, kind) for every path-like token: in backticks ("code"), and in Markdown only a bare
+    word ("bare") or a link target ("link", with its #fragment)."""
     for lineno, line in enumerate(text.splitlines(), 1):
-        for m in BACKTICKS.finditer(line):
-            for tok in PATH_TOKEN.findall(m.group(1)):
-                yield lineno, tok, False
-        for m in MD_LINK.finditer(line) if markdown else ():
-            target = m.group(1).split("#")[0]
-            if target and "://" not in target and not target.startswith("mailto:"):
-                yield lineno, target, True
+        quoted = BACKTICKS.findall(line)
+        for q in quoted:
+            for tok in PATH_TOKEN.findall(q):
+                yield lineno, tok, "code"
+        links = MD_LINK.findall(line) if markdown else []
+        for target in links:
+            if "://" not in target and not target.startswith("mailto:"):
+                yield lineno, target, "link"
+        for tok in BARE_PATH.findall(MD_LINK.sub("]", BACKTICKS.sub(" ", line))) if markdown else ():
+            yield lineno, tok, "bare"
 
 
 def check(root):
@@ -124,14 +253,17 @@ def check(root):
         all_paths.update("/".join(parts[:i]) for i in range(1, len(parts)))
     top_dirs = {f.split("/")[0] for f in files if "/" in f}
     patterns = ignore_patterns(root)
+    findings = []
     try:
-        with open(os.path.join(root, "paper", "DEVIATIONS.md")) as fh:
-            defined = set(DEVIATION_HEADING.findall(fh.read()))
+        with open(os.path.join(root, DEVIATIONS), encoding="utf-8") as fh:
+            deviations = fh.read()
+        defined = {d for _, _, d, _ in deviation_entries(deviations)}
+        findings += check_deviations(deviations)
     except OSError:
         defined = set()
-    findings = []
+    anchor_cache = {}
     for f in sorted(files):
-        if not is_text(f):
+        if not is_text(root, f):
             continue
         try:
             with open(os.path.join(root, f), encoding="utf-8") as fh:
@@ -146,22 +278,37 @@ def check(root):
                 for m in rx.finditer(line):
                     findings.append("%s:%d: %s (%r)" % (f, lineno, what, m.group(0)))
         here = os.path.dirname(f)
-        for lineno, tok, from_link in path_candidates(text, f.endswith((".md", ".md.in"))):
-            tok = tok.rstrip(".,;:")
+        markdown = f.endswith((".md", ".md.in"))
+        for lineno, tok, kind in path_candidates(text, markdown):
+            frag = None
+            if kind == "link":
+                tok, _, frag = tok.partition("#")
+                if not tok:  # a link within the file
+                    tok = os.path.basename(f)
+            tok = tok.rstrip(".,;:)")
             if tok.startswith("./"):
                 tok = tok[2:]
             rel_here = os.path.normpath(os.path.join(here, tok)) if here else tok
             first = tok.split("/")[0]
-            if from_link:
-                if exists(root, rel_here, all_paths) or exists(root, tok, all_paths):
-                    continue
-                if rel_here.startswith("..") or ignored(rel_here, patterns):
+            if kind == "link":
+                target = next((p for p in (rel_here, tok) if exists(root, p, all_paths)), None)
+                if target is None:
                     if rel_here.startswith(".."):
                         findings.append("%s:%d: link leaves the repository: %s" % (f, lineno, tok))
+                    elif not ignored(rel_here, patterns):
+                        findings.append("%s:%d: no such file: %s" % (f, lineno, tok))
                     continue
-                findings.append("%s:%d: no such file: %s" % (f, lineno, tok))
+                if frag and target.endswith(".md"):
+                    if target not in anchor_cache:
+                        anchor_cache[target] = anchors(os.path.join(root, target))
+                    known = anchor_cache[target]
+                    if known is not None and frag not in known:
+                        findings.append("%s:%d: no anchor #%s in %s" % (f, lineno, frag, target))
             elif first in top_dirs and "/" in tok:
-                if exists(root, tok, all_paths) or exists(root, rel_here, all_paths) or ignored(tok, patterns):
+                # from the root, or from the file's folder or one above it (paper/ files name scripts/x.py)
+                bases = {"", here, os.path.dirname(here)}
+                if any(exists(root, os.path.normpath(os.path.join(b, tok)), all_paths) for b in bases) \
+                        or ignored(tok, patterns):
                     continue
                 findings.append("%s:%d: no such file: %s" % (f, lineno, tok))
     return findings

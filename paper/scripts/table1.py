@@ -15,7 +15,7 @@ def deviation_titles(path):
     titles = {}
     with open(path) as f:
         for line in f:
-            m = re.match(r"^##\s+(D\d+)\.\s*(.*)$", line.strip())
+            m = re.match(r"^#{2,3}\s+(D\d+)\.\s*(.*)$", line.strip())
             if m:
                 titles[m.group(1)] = m.group(2).strip()
     return titles
