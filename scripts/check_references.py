@@ -11,9 +11,10 @@ ROOT defaults to the repository this script is in. The files checked are
 the tracked ones (`git ls-files`; all files when ROOT is not a git
 checkout) ending in .md, .md.in, .py, .tsv, .cpp, .hpp, .ini, .cmake, .txt,
 .json, .sh or .cff, named Makefile, or starting with #! (the scripts without
-an ending). Paths are checked in backticks, and in Markdown also as bare words
-and as link targets (relative to the file's folder), a link's #fragment
-against the target's headings and explicit ids. A
+an ending). Paths are checked in backticks, as bare words in Markdown and in
+comments (Python's by its tokenizer, C++'s after //, the others' after #), and
+in Markdown as link targets (relative to the file's folder), a link's
+#fragment against the target's headings and explicit ids. A
 path counts as a repository path when its first component is a top-level
 folder of ROOT; a path that ROOT's .gitignore matches is a generated output
 (paper/REPORT.md, out/...) and is not required to exist. Upper-case
@@ -29,11 +30,13 @@ and **Test**, the test naming a file in backticks.
 Prints one line per finding (file:line: what) and exits 1 if there is any.
 """
 import fnmatch
+import io
 import itertools
 import os
 import re
 import subprocess
 import sys
+import tokenize
 
 TEXT_ENDINGS = (".md", ".md.in", ".py", ".tsv", ".cpp", ".hpp", ".ini", ".cmake", ".txt", ".json", ".sh", ".cff")
 TEXT_NAMES = ("Makefile",)
@@ -228,6 +231,46 @@ def _exists_one(root, path, all_paths):
     return any(fnmatch.fnmatch(p, pattern) or fnmatch.fnmatch(p, pattern + "/*") for p in all_paths)
 
 
+def comments(text, path):
+    """(line, text) of the comments of a source file: Python's by its tokenizer, C++'s from //, the
+    others' from a # that starts the line or follows a blank; none for Markdown and JSON."""
+    if path.endswith(".py") or (not os.path.basename(path).count(".") and text.startswith("#!")
+                                and "python" in text.split("\n", 1)[0]):
+        try:
+            for tok in tokenize.generate_tokens(io.StringIO(text).readline):
+                if tok.type == tokenize.COMMENT:
+                    yield tok.start[0], tok.string
+        except (tokenize.TokenError, SyntaxError):
+            pass
+        return
+    if path.endswith((".md", ".md.in", ".json")):
+        return
+    cxx = path.endswith((".cpp", ".hpp", ".hpp.in"))
+    for lineno, line in enumerate(text.splitlines(), 1):
+        start = cxx_comment_start(line) if cxx else next((m.end() for m in [re.search(r"(?:^|\s)#", line)] if m),
+                                                          None)
+        if start is not None:
+            yield lineno, line[start:]
+
+
+def cxx_comment_start(line):
+    """Where the // comment of a C++ line starts (after the //), outside string and character literals."""
+    quote, i = None, 0
+    while i < len(line):
+        ch = line[i]
+        if quote:
+            if ch == "\\":
+                i += 1
+            elif ch == quote:
+                quote = None
+        elif ch in "\"'":
+            quote = ch
+        elif line.startswith("//", i):
+            return i + 2
+        i += 1
+    return None
+
+
 def path_candidates(text, markdown):
     """(line, token, kind) for every path-like token: in backticks ("code"), and in Markdown only a bare
     word ("bare") or a link target ("link", with its #fragment)."""
@@ -279,7 +322,10 @@ def check(root):
                     findings.append("%s:%d: %s (%r)" % (f, lineno, what, m.group(0)))
         here = os.path.dirname(f)
         markdown = f.endswith((".md", ".md.in"))
-        for lineno, tok, kind in path_candidates(text, markdown):
+        candidates = list(path_candidates(text, markdown))
+        candidates += [(lineno, tok, "bare") for lineno, c in comments(text, f)
+                       for tok in BARE_PATH.findall(BACKTICKS.sub(" ", c))]
+        for lineno, tok, kind in candidates:
             frag = None
             if kind == "link":
                 tok, _, frag = tok.partition("#")
@@ -305,7 +351,8 @@ def check(root):
                     if known is not None and frag not in known:
                         findings.append("%s:%d: no anchor #%s in %s" % (f, lineno, frag, target))
             elif first in top_dirs and "/" in tok:
-                # from the root, or from the file's folder or one above it (paper/ files name scripts/x.py)
+                # from the root, or from the file's folder or the one above it (paper/scripts/ name their
+                # neighbours as paper/Makefile does, relative to paper/)
                 bases = {"", here, os.path.dirname(here)}
                 if any(exists(root, os.path.normpath(os.path.join(b, tok)), all_paths) for b in bases) \
                         or ignored(tok, patterns):

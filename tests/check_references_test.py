@@ -189,6 +189,17 @@ class MadeUpTrees(unittest.TestCase):
         self.assertClean({"docs/a.md": "as docs/guide.md, scripts/tool.py, kb/dL and out/run.h5 say\n",
                           "scripts/x.py": "FIXTURE = 'docs/made_up.md'  # a string of code, not a citation\n"})
 
+    def test_bare_path_in_a_comment(self):
+        self.assertFinding({"src/app/main.cpp": "", "paper/scripts/a.py": "x = 1  # as src/app/gone.cpp does\n"},
+                           "paper/scripts/a.py:1: no such file: src/app/gone.cpp")
+        self.assertFinding({"src/a.cpp": "int x;  // see docs/gone.md\n"}, "src/a.cpp:1: no such file: docs/gone.md")
+        self.assertFinding({"tests/CMakeLists.txt": "# runs scripts/gone.py\n"}, "no such file: scripts/gone.py")
+        self.assertFinding({"scripts/run": "#!/bin/sh\nexec x  # scripts/gone.sh\n"}, "scripts/run:2: no such file")
+        # a string of code is not a citation; a path relative to paper/ from paper/scripts/ is found
+        self.assertClean({"paper/scripts/tool.py": "",
+                          "paper/scripts/a.py": "F = 'docs/made_up.md#x'  # scripts/tool.py\n",
+                          "src/a.cpp": '#include "src/gone.hpp"\nconst char* s = "// docs/made_up.md";\n'})
+
     def test_link_fragment_names_a_heading_or_an_id(self):
         files = {"docs/guide.md": "# The guide\n## Step 2: build it\n<a id=\"D20\"></a>\n### D20. A note\n"}
         self.assertClean(dict(files, **{"docs/a.md": "[a](guide.md#step-2-build-it), [b](guide.md#D20), "

@@ -25,7 +25,7 @@ DL_QUICK = 1.6e-6         # m, the paper stage's QUICK spacing (D15)
 # broken bond (26-32 % of H0) and, at full resolution, the 45 % force point.
 END_DISP = {"quick": 0.35, "full": 0.5}
 
-# Output only (the dynamics do not depend on it, src/app/run_command.cpp):
+# Output only (the dynamics do not depend on it, src/run/run_scene.cpp):
 # observables 4x denser than the default for the smoothed force, and no
 # particle frames between the first and the last.
 OUTPUT_SETS = {"output.observable_interval": 2.5e-7, "output.frame_interval": 1.0}
