@@ -9,13 +9,18 @@
 #   make -C paper release                  the liquid-release figure
 #   make -C paper analyze                  re-run the fracture/release analysis of the existing runs
 #   make -C paper readings                 every claim under every reading of paper/readings.tsv
-#                                          (READINGS="a b": only those readings)
+#                                          (READINGS="a b": only those readings; the others then come
+#                                          from reference/readings-block0.tsv as recorded); at the
+#                                          paper's resolution it makes readings-noise and inverse too
+#   make -C paper readings-noise           the readings' noise floor: 16 runs of V and B (D66)
+#   make -C paper inverse                  kb and r_max fitted to C1-C4 by capsim design (20 runs, dL 1.6 um)
 #   make -C paper preset                   fig4, fig7, fig8, table2, release and the claims under the
 #                                          best reading, PRESET (scenes/$(PRESET)/; part of `all`)
 #   make -C paper compare                  this stage's tables and claims against paper/reference/ within
 #                                          the noise floor (prints what moved; QUICK=1 in CI)
 #   make -C paper reference                keep this stage as the reference (paper/reference/)
-#   make -C paper noise-floor              the noise floor of every value (two more stages; D61)
+#   make -C paper noise-floor              the noise floor of every value (two more stages; D61;
+#                                          at the paper's resolution `reference` uses D66's instead)
 #   make -C paper SKIP_READINGS=1          the full report without re-running the readings study
 #                                          (it then shows paper/reference/readings.md)
 #   make -C paper CAPSIM=/abs/path/capsim  another binary (render needs one
