@@ -439,7 +439,7 @@ def main():
     order, common, margin = rank(results, groups, noise)
     best = order[0]
     write_tables(results, best, claims, a, ranking_lines(order, results, common, margin) + group_lines(
-        results, groups, margin, order) + force_gap_lines(results, a, tols) + hertz_lines(results, a, tols))
+        results, groups, margin, order) + force_gap_lines(results, a, tols) + hertz_lines(results, a, tols) + block2_lines(results, noise))
     figure([res for res in results if not res.get("recorded")], a.out)
     print("wrote %s.{md,tsv,json,png}: best reading %s (%d claims pass, C1-C4 error %.2f)"
           % (a.out, best["reading"]["name"], best["passed"], best["error"]))
@@ -485,6 +485,38 @@ def force_gap_lines(results, a, tols):
                                         best[0], best[1] / 1.46e-3), ""]
     return lines + tb.markdown_table(["reading", "rank", "F at 10 %", "/ Hertz", "/ literal", "validation load",
                                       "/ 1.46 mN", "/ literal"], rows) + [""]
+
+
+def block2_lines(results, noise):
+    """Block 2's readings by the rule fixed before block 1's runs (paper/PREREGISTRATION.md): the best
+    fluid reading combined with each block-1 shell reading whose C4 value moved from the literal one by
+    more than the literal C4 floor (a rupture where literal has none, or none where it has one, moves)."""
+    lit = next((res for res in results if res["reading"]["name"] == "literal" and not res.get("recorded")), None)
+    if lit is None:
+        return []
+    fl = floor_of(noise, lit["reading"], "claims/C4/value")
+    floor = None if fl is None else fl.get("floor")
+    v0 = lit["rows"]["C4"].get("value")
+    rows, moved = [], []
+    for res in results:
+        r = res["reading"]
+        if r["block"] != 1 or r["force"] != "plate" or res.get("recorded") or r["runs_from"] != r["name"]:
+            continue
+        v = res["rows"]["C4"].get("value")
+        if v is None or v0 is None:
+            d, m = "-", (v is None) != (v0 is None)
+        else:
+            d, m = "%+.3g mN" % (1e3 * (v - v0)), floor is not None and abs(v - v0) > floor
+        rows.append([r["name"], "-" if v is None else cr.mN(v), d, "yes" if m else "no"])
+        if m:
+            moved.append(r["name"])
+    return ["## Block 2 by its rule", "",
+            "Block-1 shell readings whose C4 (the validation capsule's breaking load) moved from the literal "
+            "reading's %s by more than the literal C4 floor (%s); each becomes a block-2 reading combined with "
+            "the best fluid reading." % ("-" if v0 is None else cr.mN(v0),
+                                         "not measured" if floor is None else cr.mN(floor)), ""] + \
+        tb.markdown_table(["reading", "C4 value", "change from literal", "moved beyond the floor"], rows) + \
+        ["", "Moved: %s." % (", ".join("`%s`" % m for m in moved) or "none"), ""]
 
 
 def group_lines(results, groups, margin, order):
