@@ -7,17 +7,16 @@ scripts/fracture_mode.py; DEVIATIONS.md D20)."""
 import os
 
 import capsim_runs as cr
-import run_folder as rf
 import fracture_mode as fm
+import plot_style as ps
+import run_folder as rf
 
 
-def main():
-    a = cr.common_args(__doc__).parse_args()
-    cr.check_render(a.capsim)
-    plt = cr.mpl()
+def figure(a, plt):
     runs = rf.load_runs(a.runs, cr.GRID_RUNS)
     tmp = os.path.join(os.path.dirname(a.out), "render", "fig8")
-    fig, axs = plt.subplots(3, 3, figsize=(11, 12))
+    fig = ps.figure(plt, 22.0)
+    axs = fig.subplots(3, 3, squeeze=False)
     k = 0
     for i, rmax in enumerate(cr.GRID_RMAX):
         for j, kb in enumerate(cr.GRID_KB):
@@ -28,14 +27,19 @@ def main():
             ax = axs[i, j]
             ax.imshow(cr.imread(png))
             ax.set_axis_off()
-            ax.set_title("(%s) kb = %g N/m, r_max = %g r0\n%s (%d); %d bonds broken; end at %.0f %% of H0"
-                         % ("abcdefghi"[k], kb, rmax, m["mode_words"], m["cracks"], run.s("bonds_broken"),
-                            100 * run.s("final_displacement")), fontsize=9)
+            ax.set_title("(%s) %s = %g N/m, %s = %g %s\n%s (%d)\n%d bonds broken, end at %.0f %% of %s"
+                         % ("abcdefghi"[k], ps.KB, kb, ps.RMAX, rmax, ps.R0, m["mode_words"], m["cracks"],
+                            run.s("bonds_broken"), 100 * run.s("final_displacement"), ps.H0))
             k += 1
-    fig.suptitle("Shells at the end of each run, seen from the top (shell colour = fraction "
-                 "of its bonds broken)%s" % cr.mode_note(a.mode, a.runs), fontsize=11)
-    fig.tight_layout(rect=(0, 0, 1, 0.95))
-    cr.save(fig, a.out)
+    fig.suptitle("Shells at the end of each run, seen from the top (shell colour = fraction of its bonds "
+                 "broken)%s" % ps.nl_note(a.mode, a.runs))
+    return ps.freeze(fig)
+
+
+def main():
+    a = cr.common_args(__doc__).parse_args()
+    cr.check_render(a.capsim)
+    cr.save(figure(a, ps.mpl()), a.out)
 
 
 if __name__ == "__main__":

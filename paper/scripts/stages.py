@@ -8,12 +8,17 @@ observables written by capsim (nothing recomputed):
   outside the shell); if the run never ruptured, the last frame, labelled
   "end of run (no rupture)".
 - Fig. 6 (a) start: frame 0.
-- Fig. 6 (c) peak pressure: the frame, up to the fracture frame, with the
+- Fig. 6 (c) peak pressure: the frame before the fracture frame with the
   highest mean fluid pressure (observable mean_fluid_pressure, fluid still
-  inside the shell, interpolated at the frame times).
+  inside the shell, interpolated at the frame times). When the pressure is
+  highest at the fracture (or end) frame itself, as in a run that never
+  ruptures, (c) is the highest before it, and says so: (c) and (d) are
+  always distinct frames.
 - Fig. 6 (b) high deformation: the frame nearest half the displacement of
-  the peak-pressure frame (kept distinct from (a) and (c) when possible).
+  the peak-pressure frame, distinct from (a) and (c).
 - Fig. 6 (d) fracture: the fracture frame.
+- A run with too few frames for four distinct ones shows each frame once,
+  its stages named together (never two identical panels).
 - Fig. 5: five frames evenly spaced in displacement from 0 to the fracture
   frame, plus the last frame when it comes after the fracture frame.
 """
@@ -30,23 +35,34 @@ def fracture_frame(run):
 
 
 def fig6_stages(run):
+    """[(stage name, frame)] in the paper's order, the frames distinct, and whether the run ruptured.
+    A stage with no frame of its own is named together with the one whose frame it shares."""
     d_idx, ruptured = fracture_frame(run)
     p = run.at_frames(rf.MEAN_FLUID_PRESSURE)
-    c_idx = int(np.argmax(p[: d_idx + 1]))
+    end_name = "fracture" if ruptured else "end of run (no rupture)"
+    if d_idx == 0:
+        return [("start = peak pressure = " + end_name, 0)], ruptured
+    c_idx = int(np.argmax(p[1:d_idx])) + 1 if d_idx >= 2 else d_idx
+    still_rising = d_idx >= 2 and p[d_idx] >= p[c_idx]
+    c_name = "highest pressure before (d)" if still_rising else "peak pressure"
     disp = run.frame_disp_percent
-    target = 0.5 * disp[c_idx]
-    order = np.argsort(np.abs(disp - target))
-    b_idx = int(order[0])
-    for cand in order:
-        if int(cand) not in (0, c_idx):
-            b_idx = int(cand)
-            break
-    return {
-        "start": 0,
-        "high deformation": b_idx,
-        "peak pressure": c_idx,
-        "fracture" if ruptured else "end of run (no rupture)": d_idx,
-    }, ruptured
+    order = np.argsort(np.abs(disp - 0.5 * disp[c_idx]), kind="stable")
+    b_idx = next((int(i) for i in order if 0 < int(i) < c_idx), None)
+    stages = [("start", 0), ("high deformation", b_idx), (c_name, c_idx), (end_name, d_idx)]
+    merged = []
+    for name, fr in stages:
+        if fr is None:
+            continue
+        if merged and merged[-1][1] == fr:
+            merged[-1] = (merged[-1][0] + " = " + name, fr)
+        else:
+            merged.append((name, fr))
+    return merged, ruptured
+
+
+def pressure_still_rising(stages):
+    """Whether fig6_stages found the pressure highest at the fracture/end frame itself."""
+    return any(name.startswith("highest pressure before") for name, _ in stages)
 
 
 def fig5_frames(run, n=5):
