@@ -101,6 +101,8 @@ endif
 REF     := ../reference_data
 SCRIPTS := scripts
 COMMON  := $(SCRIPTS)/capsim_runs.py $(SCRIPTS)/run_folder.py $(SCRIPTS)/tables.py
+# The figures' print style (width, fonts, units) as well.
+FIGCOMMON := $(COMMON) $(SCRIPTS)/plot_style.py
 REFDATA := $(REF)/paper_values.tsv
 
 GRID := $(foreach kb,1.56 4.67 14,$(foreach r,1.03 1.2 1.27,grid-kb$(kb)-rmax$(r)))
@@ -167,19 +169,19 @@ NEED_RENDER = @$(CAPSIM) render --help >/dev/null 2>&1 || { echo "error: $@ need
 
 # ------------------------------------------------------------- figures
 fig3: $(FIGDIR)/fig3.pdf
-$(FIGDIR)/fig3.pdf $(FIGDIR)/fig3.png &: $(SCRIPTS)/fig3.py $(COMMON) $(call summ,validation)
+$(FIGDIR)/fig3.pdf $(FIGDIR)/fig3.png &: $(SCRIPTS)/fig3.py $(FIGCOMMON) $(call summ,validation)
 	$(NEED_RENDER)
 	$(PY) $(SCRIPTS)/fig3.py $(ARGS) --capsim $(CAPSIM) --out $(FIGDIR)/fig3
 
 fig4: $(FIGDIR)/fig4.pdf
 
 fig5: $(FIGDIR)/fig5.pdf
-$(FIGDIR)/fig5.pdf $(FIGDIR)/fig5.png &: $(SCRIPTS)/fig5.py $(COMMON) $(call summ,validation)
+$(FIGDIR)/fig5.pdf $(FIGDIR)/fig5.png &: $(SCRIPTS)/fig5.py $(SCRIPTS)/stages.py $(FIGCOMMON) $(call summ,validation)
 	$(NEED_RENDER)
 	$(PY) $(SCRIPTS)/fig5.py $(ARGS) --capsim $(CAPSIM) --out $(FIGDIR)/fig5
 
 fig6: $(FIGDIR)/fig6.pdf
-$(FIGDIR)/fig6.pdf $(FIGDIR)/fig6.png &: $(SCRIPTS)/fig6.py $(SCRIPTS)/stages.py $(COMMON) $(call summ,validation)
+$(FIGDIR)/fig6.pdf $(FIGDIR)/fig6.png &: $(SCRIPTS)/fig6.py $(SCRIPTS)/stages.py $(FIGCOMMON) $(call summ,validation)
 	$(NEED_RENDER)
 	$(PY) $(SCRIPTS)/fig6.py $(ARGS) --capsim $(CAPSIM) --out $(FIGDIR)/fig6
 
@@ -194,17 +196,17 @@ release: $(FIGDIR)/release.pdf
 # The outputs made from a full set of the paper stage's runs, for the literal runs and the preset's:
 # $(1) the runs folder, $(2) the figures folder.
 define run_set_outputs
-$(2)/fig4.pdf $(2)/fig4.png &: $(SCRIPTS)/fig4.py $(COMMON) $(REFDATA) $(call summ_in,$(1),validation empty-shell)
+$(2)/fig4.pdf $(2)/fig4.png &: $(SCRIPTS)/fig4.py $(FIGCOMMON) $(REFDATA) $(call summ_in,$(1),validation empty-shell)
 	$$(PY) $(SCRIPTS)/fig4.py $(call args_of,$(1)) --out $(2)/fig4
 
-$(2)/fig7.pdf $(2)/fig7.png &: $(SCRIPTS)/fig7.py $(COMMON) $(REFDATA) $(call summ_in,$(1),$(GRID))
+$(2)/fig7.pdf $(2)/fig7.png &: $(SCRIPTS)/fig7.py $(FIGCOMMON) $(REFDATA) $(call summ_in,$(1),$(GRID))
 	$$(PY) $(SCRIPTS)/fig7.py $(call args_of,$(1)) --out $(2)/fig7
 
-$(2)/fig8.pdf $(2)/fig8.png &: $(SCRIPTS)/fig8.py $(SCRIPTS)/fracture_mode.py $(COMMON) $(call summ_in,$(1),$(GRID))
+$(2)/fig8.pdf $(2)/fig8.png &: $(SCRIPTS)/fig8.py $(SCRIPTS)/fracture_mode.py $(FIGCOMMON) $(call summ_in,$(1),$(GRID))
 	$$(NEED_RENDER)
 	$$(PY) $(SCRIPTS)/fig8.py $(call args_of,$(1)) --capsim $$(CAPSIM) --out $(2)/fig8
 
-$(2)/release.pdf $(2)/release.png &: $(SCRIPTS)/release.py $(COMMON) $(call summ_in,$(1),$(GRID))
+$(2)/release.pdf $(2)/release.png &: $(SCRIPTS)/release.py $(FIGCOMMON) $(call summ_in,$(1),$(GRID))
 	$$(PY) $(SCRIPTS)/release.py $(call args_of,$(1)) --out $(2)/release
 
 $(2)/table2.md $(2)/table2.tsv &: $(SCRIPTS)/table2.py $(SCRIPTS)/fracture_mode.py $(COMMON) $(REFDATA) $(call summ_in,$(1),$(RUNS))

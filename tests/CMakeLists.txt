@@ -117,10 +117,18 @@ set_tests_properties(paper_quick PROPERTIES TIMEOUT 1500 FIXTURES_SETUP paper_qu
 add_test(NAME paper_compare_quick COMMAND make -s -C ${PROJECT_SOURCE_DIR}/paper QUICK=1 CAPSIM=$<TARGET_FILE:capsim> compare)
 set_tests_properties(paper_compare_quick PROPERTIES TIMEOUT 300 FIXTURES_REQUIRED paper_quick_stage LABELS "paper;slow")
 
+# The paper's figures fit for print (paper/scripts/plot_style.py, figure_check.py), rebuilt from the QUICK
+# stage's runs: no overlapping or off-canvas text, fonts of at least 8 pt at 17 cm, no two panels showing the
+# same frame (the checks fail on made-up figures in tests/paper_scripts/figure_check_test.py).
+add_test(NAME paper_figures_quick COMMAND /usr/bin/python3 -B ${CMAKE_CURRENT_SOURCE_DIR}/paper_figures_test.py
+                                          $<TARGET_FILE:capsim>)
+set_tests_properties(paper_figures_quick PROPERTIES TIMEOUT 900 FIXTURES_REQUIRED paper_quick_stage LABELS "paper;slow")
+
 # The paper stage's scripts on made-up inputs, one unittest run of tests/paper_scripts/*_test.py: the
-# run-folder reader, the force smoother and the table writer; noise_floor.py and compare.py (a move beyond
-# the floor and a category change are reported); the speed-against-error study's metrics on synthetic
-# runs, and the presets against their study points (capsim check).
+# run-folder reader, the force smoother and the table writer; the figures' print checks and frame choice;
+# noise_floor.py and compare.py (a move beyond the floor and a category change are reported); the
+# speed-against-error study's metrics on synthetic runs, and the presets against their study points
+# (capsim check).
 add_test(NAME paper_scripts COMMAND /usr/bin/python3 -B ${CMAKE_CURRENT_SOURCE_DIR}/paper_scripts_test.py
                                     $<TARGET_FILE:capsim>)
 

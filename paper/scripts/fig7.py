@@ -13,7 +13,7 @@ COLORS = {1.03: "C3", 1.2: "C0", 1.27: "C2"}
 
 def inset(ax, runs, kb, xmax):
     """The kb panel's curves on capsim's force scale (the paper's points are far above)."""
-    ins = ax.inset_axes([0.12, 0.42, 0.5, 0.4])
+    ins = ax.inset_axes([0.24, 0.4, 0.4, 0.38])
     top = 0
     for rmax in cr.GRID_RMAX:
         run = runs[cr.grid_name(kb, rmax)]

@@ -27,12 +27,12 @@ def figure(a, plt):
             ax = axs[i, j]
             ax.imshow(cr.imread(png))
             ax.set_axis_off()
-            ax.set_title("(%s) %s = %g N/m, %s = %g %s\n%s (%d)\n%d bonds broken, end at %.0f %% of %s"
+            ax.set_title("(%s) %s = %g N/m, %s = %g %s\n%s (%d)\n%d bonds broken, end at %.0f %%"
                          % ("abcdefghi"[k], ps.KB, kb, ps.RMAX, rmax, ps.R0, m["mode_words"], m["cracks"],
-                            run.s("bonds_broken"), 100 * run.s("final_displacement"), ps.H0))
+                            run.s("bonds_broken"), 100 * run.s("final_displacement")))
             k += 1
-    fig.suptitle("Shells at the end of each run, seen from the top (shell colour = fraction of its bonds "
-                 "broken)%s" % ps.nl_note(a.mode, a.runs))
+    fig.suptitle("Shells at the end of each run, seen from the top (shell colour = fraction of its bonds broken);\n"
+                 "fracture mode (cracks); end of the run in %% of %s%s" % (ps.H0, ps.nl_note(a.mode, a.runs)))
     return ps.freeze(fig)
 
 

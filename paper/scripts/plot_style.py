@@ -22,7 +22,7 @@ KB = "$k_b$"
 RMAX = "$r_\\mathrm{max}$"
 R0 = "$r_0$"
 H0 = "$H_0$"
-DL = "$\\Delta L$"
+DL = "\u0394L"
 DISPLACEMENT = "displacement (% of $H_0$)"
 
 
@@ -70,7 +70,7 @@ def kb_rmax(kb, rmax):
 
 def mode_note(mode, rundir=None):
     """capsim_runs.mode_note (the reading's name, the QUICK warning) with the units printed."""
-    return cr.mode_note(mode, rundir).replace(" um", " " + UNITS["um"])
+    return cr.mode_note(mode, rundir).replace(" um", " " + UNITS["um"]).replace("dL =", DL + " =")
 
 
 def nl_note(mode, rundir=None):

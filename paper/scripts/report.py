@@ -116,10 +116,10 @@ FIG_CAPTIONS = {
             "capsim's force scale, (c) log-log with guide slopes 3/2 and 1. Paper Fig. 4 (the experimental "
             "curve of ref. [25] is not in the text, D12).",
     "fig5": "The validation capsule under increasing load and at fracture (or at the end of the run "
-            "when it never ruptured), shell coloured by its fraction of broken bonds. Frame choice: D14. "
-            "Paper Fig. 5.",
+            "when it never ruptured), shell coloured by its fraction of broken bonds; F: the plate force "
+            "averaged over +-1 % of H0 around each frame (D50). Frame choice: D14. Paper Fig. 5.",
     "fig6": "Cutaways coloured by fluid pressure at the paper's four stages (start, high deformation, peak "
-            "pressure, fracture), one colour scale. Stage rules: D14. Paper Fig. 6.",
+            "pressure, fracture), four distinct frames, one colour scale. Stage rules: D14. Paper Fig. 6.",
     "fig7": "Force-displacement of the 3 x 3 parametric grid, one panel per kb; circles: first broken bond; "
             "crosses: rupture; stars: the paper's stated points for kb = 4.7 N/m. Paper Fig. 7.",
     "fig8": "Top views of the nine shells at the end of each run, labelled by kb and r_max and by the "
