@@ -101,8 +101,8 @@ endif
 REF     := ../reference_data
 SCRIPTS := scripts
 COMMON  := $(SCRIPTS)/capsim_runs.py $(SCRIPTS)/run_folder.py $(SCRIPTS)/tables.py
-# The figures' print style (width, fonts, units) as well.
-FIGCOMMON := $(COMMON) $(SCRIPTS)/plot_style.py
+# The figures' print style (width, fonts, units) and the reader of the renderer's colour bar as well.
+FIGCOMMON := $(COMMON) $(SCRIPTS)/plot_style.py $(SCRIPTS)/render_key.py
 REFDATA := $(REF)/paper_values.tsv
 
 GRID := $(foreach kb,1.56 4.67 14,$(foreach r,1.03 1.2 1.27,grid-kb$(kb)-rmax$(r)))
@@ -202,7 +202,7 @@ $(2)/fig4.pdf $(2)/fig4.png &: $(SCRIPTS)/fig4.py $(FIGCOMMON) $(REFDATA) $(call
 $(2)/fig7.pdf $(2)/fig7.png &: $(SCRIPTS)/fig7.py $(FIGCOMMON) $(REFDATA) $(call summ_in,$(1),$(GRID))
 	$$(PY) $(SCRIPTS)/fig7.py $(call args_of,$(1)) --out $(2)/fig7
 
-$(2)/fig8.pdf $(2)/fig8.png &: $(SCRIPTS)/fig8.py $(SCRIPTS)/fracture_mode.py $(FIGCOMMON) $(call summ_in,$(1),$(GRID))
+$(2)/fig8.pdf $(2)/fig8.png &: $(SCRIPTS)/fig8.py $(SCRIPTS)/fig5.py $(SCRIPTS)/fracture_mode.py $(FIGCOMMON) $(call summ_in,$(1),$(GRID))
 	$$(NEED_RENDER)
 	$$(PY) $(SCRIPTS)/fig8.py $(call args_of,$(1)) --capsim $$(CAPSIM) --out $(2)/fig8
 

@@ -125,10 +125,10 @@ add_test(NAME paper_figures_quick COMMAND /usr/bin/python3 -B ${CMAKE_CURRENT_SO
 set_tests_properties(paper_figures_quick PROPERTIES TIMEOUT 900 FIXTURES_REQUIRED paper_quick_stage LABELS "paper;slow")
 
 # The paper stage's scripts on made-up inputs, one unittest run of tests/paper_scripts/*_test.py: the
-# run-folder reader, the force smoother and the table writer; the figures' print checks and frame choice;
-# noise_floor.py and compare.py (a move beyond the floor and a category change are reported); the
-# speed-against-error study's metrics on synthetic runs, and the presets against their study points
-# (capsim check).
+# run-folder reader, the force smoother and the table writer; the figures' print checks, frame choice and
+# the reader of the renderer's colour bar; noise_floor.py and compare.py (a move beyond the floor and a
+# category change are reported); the speed-against-error study's metrics on synthetic runs, and the
+# presets against their study points (capsim check).
 add_test(NAME paper_scripts COMMAND /usr/bin/python3 -B ${CMAKE_CURRENT_SOURCE_DIR}/paper_scripts_test.py
                                     $<TARGET_FILE:capsim>)
 

@@ -12,6 +12,7 @@ import numpy as np
 
 import capsim_runs as cr
 import plot_style as ps
+import render_key as rk
 import run_folder as rf
 import stages
 
@@ -31,6 +32,13 @@ def frame_forces(run, frames):
     return out
 
 
+def bonds_colour_bar(fig, plt, axs, colours):
+    """One colour bar for the panels: the renderer's bonds colours, always 0 to 1 (docs/rendering.md)."""
+    from matplotlib.colors import Normalize
+    sm = plt.cm.ScalarMappable(norm=Normalize(0.0, 1.0), cmap=rk.colormap(colours))
+    fig.colorbar(sm, ax=axs, location="bottom", shrink=0.45, aspect=35, label="fraction of the shell's bonds broken")
+
+
 def stage_word(fr, d_idx, ruptured):
     if fr == 0:
         return "start"
@@ -48,19 +56,21 @@ def figure(a, plt):
     extent = 1.7 * run.cfg("capsule.outer_diameter")   # one scale for all panels
     cols = 3
     rows = (len(frames) + cols - 1) // cols
-    fig = ps.figure(plt, 6.3 * rows + 2.2)
+    fig = ps.figure(plt, 6.2 * rows + 3.2)
     axs = fig.subplots(rows, cols, squeeze=False).ravel()
     for k, (ax, fr, f) in enumerate(zip(axs, frames, forces)):
         png = cr.render(a.capsim, run, os.path.join(tmp, "frame_%04d.png" % fr), fr,
                         "iso", "bonds", size="700x700",
                         extra=["--elevation", "10", "--extent", "%.4g" % extent])
-        ax.imshow(cr.imread(png))
+        scene, colours = rk.split(cr.imread(png))
+        ax.imshow(scene)
         ax.set_axis_off()
         ax.set_title("(%s) %s, frame %d\n%.1f %% of %s%s"
                      % ("abcdefgh"[k], stage_word(fr, d_idx, ruptured), fr, disp[fr], ps.H0,
                         "" if f is None else ", F = " + ps.force(f)))
     for ax in axs[len(frames):]:
         ax.set_visible(False)
+    bonds_colour_bar(fig, plt, list(axs[:len(frames)]), colours)
     start = run.force_N[0]
     fig.suptitle("Validation capsule (%s) under increasing load, same scale in all panels;\n"
                  "shell colour = fraction of its bonds broken; F = plate force averaged over \u00b11 %% of %s\n"

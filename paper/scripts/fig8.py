@@ -7,15 +7,17 @@ scripts/fracture_mode.py; DEVIATIONS.md D20)."""
 import os
 
 import capsim_runs as cr
+import fig5
 import fracture_mode as fm
 import plot_style as ps
+import render_key as rk
 import run_folder as rf
 
 
 def figure(a, plt):
     runs = rf.load_runs(a.runs, cr.GRID_RUNS)
     tmp = os.path.join(os.path.dirname(a.out), "render", "fig8")
-    fig = ps.figure(plt, 22.0)
+    fig = ps.figure(plt, 23.5)
     axs = fig.subplots(3, 3, squeeze=False)
     k = 0
     for i, rmax in enumerate(cr.GRID_RMAX):
@@ -25,12 +27,14 @@ def figure(a, plt):
                             "last", "top", "bonds", size="700x700")
             m = fm.fracture_mode(run)
             ax = axs[i, j]
-            ax.imshow(cr.imread(png))
+            scene, colours = rk.split(cr.imread(png))
+            ax.imshow(scene)
             ax.set_axis_off()
             ax.set_title("(%s) %s = %g N/m, %s = %g %s\n%s (%d)\n%d bonds broken, end at %.0f %%"
                          % ("abcdefghi"[k], ps.KB, kb, ps.RMAX, rmax, ps.R0, m["mode_words"], m["cracks"],
                             run.s("bonds_broken"), 100 * run.s("final_displacement")))
             k += 1
+    fig5.bonds_colour_bar(fig, plt, list(axs.ravel()), colours)
     fig.suptitle("Shells at the end of each run, seen from the top (shell colour = fraction of its bonds broken);\n"
                  "fracture mode (cracks); end of the run in %% of %s%s" % (ps.H0, ps.nl_note(a.mode, a.runs)))
     return ps.freeze(fig)
