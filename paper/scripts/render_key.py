@@ -1,6 +1,7 @@
-"""The colour bar that `capsim render` draws at the right of an image (render/overlay.cpp), taken off
-the image so a figure can draw one matplotlib colour bar for all its panels at print font size: the
-renderer's key text is 2.4 % of the image's height, some 3 pt once a panel is printed 5 cm wide.
+"""The key that `capsim render` draws at the right of an image (render/overlay.cpp): a colour bar, or
+for `--color type` a legend of the species. Taken off the image so a figure can draw one matplotlib
+colour bar or legend for all its panels at print font size: the renderer's key text is 2.4 % of the
+image's height, some 3 pt once a panel is printed 5 cm wide.
 
 The bar is found, not assumed: its frame is the only pair of image columns with a long vertical run of
 the renderer's text colour (palette kText). The key's panel starts one margin left of it (the
@@ -57,6 +58,37 @@ def split(rgb):
     colours = img[top + 1:bottom, x][::-1].astype(float)
     margin = max(3, _font_px(w, h) * 2 // 3)
     return img[:, :max(1, left + 1 - margin)], colours
+
+
+def split_legend(rgb, entries=3):
+    """(the image without its species legend, the legend boxes' colours top to bottom as (N, 3)): the
+    key of `--color type`, one framed square of the font's size per species shown (fluid, shell,
+    plates, in that order), one margin apart. Raises ValueError when the image has no such legend."""
+    img = np.asarray(rgb)[..., :3]
+    h, w, _ = img.shape
+    font = _font_px(w, h)
+    margin = max(3, font * 2 // 3)
+    ints = np.rint(img * 255).astype(int)
+    frame = np.all(np.abs(ints - np.array(KEY_TEXT_RGB)) <= 1, axis=2)
+    for x in range(2 * w // 3, w - font):
+        starts = _runs_of(frame[:, x], font)
+        if len(starts) >= entries and all(b - a == font + margin for a, b in zip(starts, starts[1:entries])):
+            colours = np.array([img[y + font // 2, x + font // 2] for y in starts[:entries]], dtype=float)
+            return img[:, :max(1, x - margin)], colours
+    raise ValueError("no species legend found at the right of the rendered image (%d x %d)" % (w, h))
+
+
+def _runs_of(column, length):
+    """The starts of the runs of exactly LENGTH True values of COLUMN."""
+    out, cur = [], 0
+    for i, v in enumerate(list(column) + [False]):
+        if v:
+            cur += 1
+        else:
+            if cur == length:
+                out.append(i - length)
+            cur = 0
+    return out
 
 
 def colormap(colours, name="capsim render"):

@@ -27,6 +27,36 @@ def rendered(w=700, h=700, bar=True):
     return img, None
 
 
+def with_legend(w=800, h=800, colours=((0.2, 0.4, 0.9), (0.9, 0.5, 0.2), (0.5, 0.5, 0.55))):
+    """An image with the species legend of --color type: framed squares of the font's size, a margin apart."""
+    img = np.ones((h, w, 3))
+    img[200:600, 50:500] = (0.4, 0.4, 0.45)
+    font = rk._font_px(w, h)                                     # 19 px at 800 x 800
+    margin = max(3, font * 2 // 3)
+    panel_x = w - 100
+    x, y = panel_x + margin, margin
+    for c in colours:
+        img[y:y + font, x:x + font] = c
+        img[y, x:x + font] = img[y + font - 1, x:x + font] = np.array(rk.KEY_TEXT_RGB) / 255
+        img[y:y + font, x] = img[y:y + font, x + font - 1] = np.array(rk.KEY_TEXT_RGB) / 255
+        img[y + 4:y + font - 4, x + font + 8:x + font + 30] = np.array(rk.KEY_TEXT_RGB) / 255   # "label"
+        y += font + margin
+    return img, panel_x, np.array(colours)
+
+
+class Legend(unittest.TestCase):
+    def test_legend_cut_off_and_colours_read(self):
+        img, panel_x, colours = with_legend()
+        scene, found = rk.split_legend(img)
+        self.assertEqual(scene.shape, (800, panel_x, 3))
+        np.testing.assert_allclose(found, colours)
+
+    def test_no_legend_is_an_error(self):
+        img, _ = rendered()                                      # a colour bar, no species legend
+        with self.assertRaises(ValueError):
+            rk.split_legend(img)
+
+
 class Split(unittest.TestCase):
     def test_key_cut_off_and_colours_read(self):
         img, panel_x = rendered()
