@@ -117,8 +117,9 @@ def figure(a, plt):
         ax = lower.add_subplot(hist_gs[0, :])
         ax.set_axis_off()
         ax.text(0.5, 0.5, "no grid run released fluid", ha="center", va="center")
-    where = ("(d)\u2013(%s): where the released fluid left the shell (polar angle from +z)"
-             % "defghijkl"[len(released) - 1]) if released else "no run released fluid"
+    panels = "(d)" if len(released) == 1 else "(d)\u2013(%s)" % "defghijkl"[len(released) - 1]
+    where = ("%s: where the released fluid left the shell (polar angle from +z)" % panels
+             if released else "no run released fluid")
     fig.suptitle("Liquid release of the parametric grid (dashed line: a uniform hemisphere, %s = 0.5);\n%s%s"
                  % (UNIFORMITY, where, ps.nl_note(a.mode, a.runs)))
     return ps.freeze(fig)
