@@ -65,9 +65,9 @@ def figure(a, plt):
         scene, colours = rk.split(cr.imread(png))
         ax.imshow(scene)
         ax.set_axis_off()
-        ax.set_title("(%s) %s, frame %d\n%.1f %% of %s%s"
+        ax.set_title("(%s) %s\nframe %d: %.1f %% of %s\n%s"
                      % ("abcdefgh"[k], stage_word(fr, d_idx, ruptured), fr, disp[fr], ps.H0,
-                        "" if f is None else ", F = " + ps.force(f)))
+                        "before loading" if f is None else "F = " + ps.force(f)))
     for ax in axs[len(frames):]:
         ax.set_visible(False)
     bonds_colour_bar(fig, plt, list(axs[:len(frames)]), colours)

@@ -36,7 +36,7 @@ def figure(a, plt):
     pm = run.at_frames(rf.MEAN_FLUID_PRESSURE)
     extent = 1.3 * run.cfg("capsule.outer_diameter")   # one scale for all panels
     rows = (len(st) + 1) // 2
-    fig = ps.figure(plt, 5.5 * rows + 3.4)
+    fig = ps.figure(plt, 5.9 * rows + 3.4)
     axs = fig.subplots(rows, 2, squeeze=False).ravel()
     for k, (ax, (what, fr)) in enumerate(zip(axs, st)):
         png = cr.render(a.capsim, run, os.path.join(tmp, "stage%d_frame_%04d.png" % (k, fr)),
@@ -45,13 +45,17 @@ def figure(a, plt):
         scene, colours = rk.split(cr.imread(png))
         ax.imshow(scene)
         ax.set_axis_off()
-        ax.set_title("(%s) %s\nframe %d: %.1f %% of %s, mean fluid pressure %s"
+        ax.set_title("(%s) %s\nframe %d: %.1f %% of %s\nmean fluid pressure %s"
                      % ("abcd"[k], what, fr, disp[fr], ps.H0, ps.minus(ps.pressure(pm[fr]))))
     for ax in axs[len(st):]:
         ax.set_visible(False)
     from matplotlib.colors import Normalize
-    sm = plt.cm.ScalarMappable(norm=Normalize(1e-3 * lo, 1e-3 * hi), cmap=rk.colormap(colours))
-    fig.colorbar(sm, ax=list(axs[:len(st)]), location="bottom", shrink=0.45, aspect=35, label=ps.label("fluid pressure", "kPa"))
+    from matplotlib.ticker import MaxNLocator
+    factor, unit = ps.pressure_unit(max(abs(lo), abs(hi)))
+    sm = plt.cm.ScalarMappable(norm=Normalize(factor * lo, factor * hi), cmap=rk.colormap(colours))
+    bar = fig.colorbar(sm, ax=list(axs[:len(st)]), location="bottom", shrink=0.5, aspect=35,
+                       label=ps.label("fluid pressure", unit))
+    bar.ax.xaxis.set_major_locator(MaxNLocator(6))
     notes = []
     if stages.pressure_still_rising(st):
         notes.append("the mean fluid pressure is highest at (%s) itself, (c) is the highest before it"

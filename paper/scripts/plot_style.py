@@ -14,7 +14,7 @@ LABEL_PT = 9.0                        # axis labels, the figure's title
 PAD_IN = 0.07                         # constrained layout's space around each panel (5 pt)
 
 # Units as printed; the keys are the ASCII spellings the scripts used before.
-UNITS = {"um": "\u00b5m", "uN": "\u00b5N", "mN": "mN", "N": "N", "%": "%", "N/m": "N/m", "Pa": "Pa", "kPa": "kPa",
+UNITS = {"um": "\u00b5m", "uN": "\u00b5N", "mN": "mN", "N": "N", "%": "%", "N/m": "N/m", "Pa": "Pa", "kPa": "kPa", "MPa": "MPa",
          "deg": "\u00b0", "s": "s", "m/s": "m/s"}
 
 # Symbols of the paper's parameters, as mathtext.
@@ -50,11 +50,17 @@ def force(newton, fmt="%.3g"):
     return qty(1e3 * newton, "mN", fmt)
 
 
-def pressure(pa, fmt="%.3g"):
-    """A pressure in Pa below 1 kPa, in kPa above."""
+def pressure_unit(pa):
+    """(factor, unit) for pressures of magnitude PA: Pa below 1 kPa, kPa below 1 MPa, MPa above."""
     if abs(pa) < 1e3:
-        return qty(pa, "Pa", fmt)
-    return qty(1e-3 * pa, "kPa", fmt)
+        return 1.0, "Pa"
+    return (1e-3, "kPa") if abs(pa) < 1e6 else (1e-6, "MPa")
+
+
+def pressure(pa, fmt="%.3g"):
+    """A pressure in the unit of pressure_unit."""
+    factor, u = pressure_unit(pa)
+    return qty(factor * pa, u, fmt)
 
 
 def minus(text):
