@@ -10,6 +10,7 @@ Usage: paper_figures_test.py CAPSIM [PRESET]"""
 import argparse
 import importlib
 import os
+import re
 import sys
 import tempfile
 import unittest
@@ -22,7 +23,7 @@ import figure_check as fc  # noqa: E402
 import plot_style as ps  # noqa: E402
 
 CAPSIM = None
-PRESET = "c0-1100-plate-1"
+PRESET = None          # paper/Makefile's PRESET unless given
 LITERAL = ["fig3", "fig4", "fig5", "fig6", "fig7", "fig8", "release"]
 PRESET_FIGS = ["fig4", "fig7", "fig8", "release"]
 
@@ -60,13 +61,22 @@ def add(name, runs, tag):
     setattr(Figures, "test_%s_%s" % (tag, name), lambda self: self.check(name, runs))
 
 
+def makefile_preset():
+    """The best-reading preset the paper stage makes (paper/Makefile: PRESET := NAME)."""
+    with open(os.path.join(PAPER, "Makefile")) as f:
+        for line in f:
+            m = re.match(r"PRESET\s*:=\s*(\S+)", line)
+            if m:
+                return m.group(1)
+    sys.exit("paper/Makefile defines no PRESET")
+
+
 def main():
     global CAPSIM, PRESET
     if len(sys.argv) < 2:
         sys.exit(__doc__)
     CAPSIM = os.path.abspath(sys.argv[1])
-    if len(sys.argv) > 2:
-        PRESET = sys.argv[2]
+    PRESET = sys.argv[2] if len(sys.argv) > 2 else makefile_preset()
     runs = os.path.join(PAPER, "runs-quick")
     for n in LITERAL:
         add(n, runs, "literal")
