@@ -87,36 +87,45 @@ def shown(floor):
 
 def table(noise, readings):
     lines = ["# The readings' noise floor (%s)" % noise["mode"], "",
-             "Twins: %s at 1 thread (one input times 1 + 1e-12 each), and the original inputs at 2 threads." % (
-                 ", ".join(noise["twins"])), ""]
+             "Twins: %s at 1 thread (one input times 1 + 1e-12 each)%s." % (
+                 ", ".join(noise["twins"]), ", and the original inputs at 2 threads" if noise["threads_twin"]
+                 else "; the 2-thread twin was not run"), ""]
     rows = []
     for r in readings:
         for key in sorted(k for k in noise["floors"] if k.startswith(r + "/") and k.endswith("/value")
                           or k.startswith(r + "/hertz/")):
-            rows.append([r, key[len(r) + 1:], shown(noise["floors"][key]), str(noise["threads"].get(key, "-"))])
-    return lines + tb.markdown_table(["reading", "value", "floor (1 thread)", "2 threads - 1 thread"], rows) + [""]
+            v, d = noise["originals"].get(key), noise["threads"].get(key, "-")
+            rows.append([r, key[len(r) + 1:], "%.4g" % v if nf.is_number(v) else str(v), shown(noise["floors"][key]),
+                         "%.3g" % d if nf.is_number(d) else str(d)])
+    return lines + tb.markdown_table(["reading", "value", "original (1 thread)", "floor (1 thread)",
+                                      "|2 threads - 1 thread|"], rows) + [
+        "", "Units: displacements as fractions of H0, forces in N, C10 an exponent, C11-C14 their ratios "
+        "(reference_data/claim_tolerances.tsv); C16 the force at 10 % over Hertz's (nu = 0.5).", ""]
 
 
 def main():
     p = cr.common_args(__doc__, out_required=True)
     p.add_argument("--readings", nargs="+", required=True)
     p.add_argument("--twins", nargs="+", required=True)
-    p.add_argument("--threads-twin", required=True)
+    p.add_argument("--threads-twin", default=None, help="the 2-thread twin's NOISE name (none: not reported)")
     a = p.parse_args()
     pv = cr.paper_values(a.ref)
     tols = cr.tolerances(a.ref, a.mode)
     claims = cr.claims(a.ref)
     E = cr.paper_value(pv, "youngs_modulus_E")
-    floors, threads = {}, {}
+    floors, threads, originals = {}, {}, {}
     for r in a.readings:
         values = lambda d: claim_values(twin_runs(a.runs, d, r), claims, tols, pv, E)
         base = values(a.runs)
+        originals.update({"%s/%s" % (r, k): v for k, v in base.items()})
         twins = [values("%s-noise-%s" % (a.runs, t)) for t in a.twins]
         for key, fl in floors_of(base, twins).items():
             floors["%s/%s" % (r, key)] = fl
-        for key, d in thread_differences(base, values("%s-noise-%s" % (a.runs, a.threads_twin))).items():
-            threads["%s/%s" % (r, key)] = d
-    noise = {"mode": a.mode, "twins": a.twins, "threads_twin": a.threads_twin, "floors": floors, "threads": threads}
+        if a.threads_twin:
+            for key, d in thread_differences(base, values("%s-noise-%s" % (a.runs, a.threads_twin))).items():
+                threads["%s/%s" % (r, key)] = d
+    noise = {"mode": a.mode, "twins": a.twins, "threads_twin": a.threads_twin, "floors": floors, "threads": threads,
+             "originals": originals}
     tb.write_json(a.out, noise, sort_keys=True, final_newline=True)
     tb.write_text(os.path.splitext(a.out)[0] + ".md", table(noise, a.readings))
     print("wrote %s: %d values of %s" % (a.out, len(floors), ", ".join(a.readings)))
