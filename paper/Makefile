@@ -361,6 +361,7 @@ readings-noise: $(FIGDIR)/readings-noise.json
 readings-twins:
 	$(foreach t,$(NOISE_TWINS) threads2,$(MAKE) NOISE=$(t) $(call twin_summ,$(t)) &&) true
 $(FIGDIR)/readings-noise.json: $(call base_summ) $(SCRIPTS)/readings_noise.py $(SCRIPTS)/claims.py $(READING_DEPS) | readings-twins
+	@mkdir -p $(@D)
 	$(PY) $(SCRIPTS)/readings_noise.py $(ARGS) --readings $(NOISE_READINGS) --twins $(NOISE_TWINS) \
 	  --threads-twin threads2 --out $@
 
