@@ -298,3 +298,31 @@ TEST(LammpsExport, BreakingRulesBecomeFixBondBreakPerType) {
   for (const std::string& d : nearest.dropped_keys) EXPECT_EQ(d.find("shell.breakable_bonds"), std::string::npos) << d;
   std::filesystem::remove_all(dir);
 }
+
+// fluid.viscosity_law = morris goes out as sph/taitwater/morris with the dynamic viscosity mu as its
+// coefficient; its guard b h^2, which sph/taitwater/morris does not have, is listed as dropped, and
+// fluid.alpha, idle, is listed as not used.
+TEST(LammpsExport, MorrisViscosityBecomesTaitwaterMorris) {
+  const auto dir = std::filesystem::temp_directory_path() / "capsim-export-morris";
+  const SceneConfig c = test::config_with(test::coarse(
+      {"fluid.viscosity_law=morris", "fluid.dynamic_viscosity=2e-3", "fluid.alpha=1", "fluid.density_kernel=quadric"}));
+  const LammpsExport e = export_lammps(c, dir.string());
+  std::ifstream in(e.input_file);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string fluid = std::to_string(lammps_type(Kind::Fluid));
+  const std::string coeff = "pair_coeff " + fluid + " " + fluid + " sph/taitwater/morris " +
+                            lammps_number(c.fluid.rest_density) + " " + lammps_number(c.fluid.sound_speed) + " " +
+                            lammps_number(2e-3) + " " + lammps_number(c.support_radius());
+  EXPECT_NE(text.str().find(coeff), std::string::npos) << text.str();
+  EXPECT_EQ(text.str().find("sph/taitwater "), std::string::npos) << "no artificial viscosity";
+  const std::string h = header_of(e);
+  EXPECT_NE(h.find("Dropped: the guard fluid.viscosity_b h^2"), std::string::npos) << h;
+  EXPECT_NE(h.find("# Dropped key: fluid.alpha = 1 (--set fluid.alpha): not used by this scene's physics "
+                   "(fluid.viscosity_law = morris: no artificial viscosity)"),
+            std::string::npos)
+      << h;
+  EXPECT_EQ(h.find("Dropped key: fluid.viscosity_law"), std::string::npos) << h;
+  EXPECT_EQ(h.find("Dropped key: fluid.dynamic_viscosity"), std::string::npos) << h;
+  std::filesystem::remove_all(dir);
+}

@@ -438,6 +438,10 @@ TEST(Oracle, WendlandKernelBilinearBonds) {
       {"fluid.kernel=wendland_c2", "fluid.support_ratio=2", "shell.bond_law=bilinear", "shell.soften_ratio=1.08"})));
 }
 
+// Morris's laminar viscosity in place of the artificial one, in the fluid and at the no-slip
+// virtual particles: the pair loop's non-central part, and its viscous dt bound.
+TEST(Oracle, MorrisViscosity) { check_scene(test::config_with(small_capsule({"fluid.viscosity_law=morris"}))); }
+
 // The breaking rules of LAMMPS's fix bond/break reading: one breaking length per bond type, and
 // next-nearest bonds that never break (the stretch-to-break stage breaks radial nearest bonds).
 TEST(Oracle, BreakLengthPerBondTypeNearestOnly) {

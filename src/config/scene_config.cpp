@@ -50,7 +50,15 @@ void read_fluid(KeyReader& r, SceneConfig& c) {
   f.sound_speed = r.number("fluid.sound_speed", f.sound_speed, "m/s", Range::positive(),
                            "Reference speed of sound c0 of the Tait EOS (B = c0^2 rho0 / 7).");
   f.dynamic_viscosity = r.number("fluid.dynamic_viscosity", f.dynamic_viscosity, "Pa s", Range::non_negative(),
-                                 "Dynamic viscosity mu; the kinematic viscosity is nu = mu / rho0.");
+                                 "Dynamic viscosity mu (not kinematic); the kinematic viscosity is nu = mu / rho0.");
+  f.viscosity_law = r.choice<ViscosityLaw>(
+      "fluid.viscosity_law", f.viscosity_law,
+      {{"artificial", ViscosityLaw::Artificial}, {"morris", ViscosityLaw::Morris}},
+      "How the viscosity acts between fluid particles and, with coupling.no_slip, between the fluid and the "
+      "virtual particles: artificial, Monaghan's viscosity of Eq. 4 (approaching pairs only, alpha = 8 nu / (h c0) "
+      "by Eq. 5 unless fluid.alpha is set); morris, Morris et al.'s (1997) laminar viscosity with "
+      "fluid.dynamic_viscosity, a force along the relative velocity of every pair, guard fluid.viscosity_b h^2 "
+      "(paper/DEVIATIONS.md D69).");
   f.support_ratio = r.number("fluid.support_ratio", f.support_ratio, "1 (ratio to lattice.spacing)", Range::positive(),
                              "Kernel support radius h / dL (LAMMPS semantics: W = 0 for r >= h).");
   f.viscosity_b =
@@ -323,10 +331,12 @@ std::vector<IdleKey> idle_keys(const SceneConfig& c) {
   idle(!fluid,
        {"fluid.rest_density", "fluid.sound_speed", "fluid.dynamic_viscosity", "fluid.support_ratio",
         "fluid.viscosity_b", "fluid.alpha", "fluid.particle_mass", "fluid.kernel", "fluid.density_kernel",
-        "coupling.virtual_particles", "coupling.no_slip"},
+        "fluid.viscosity_law", "coupling.virtual_particles", "coupling.no_slip"},
        "fluid.enabled = false");
   idle(fluid && !c.coupling.virtual_particles, {"coupling.no_slip"}, "coupling.virtual_particles = false");
-  idle(fluid && c.fluid.alpha.has_value(), {"fluid.dynamic_viscosity"},
+  const bool morris = c.fluid.viscosity_law == ViscosityLaw::Morris;
+  idle(fluid && morris, {"fluid.alpha"}, "fluid.viscosity_law = morris: no artificial viscosity");
+  idle(fluid && !morris && c.fluid.alpha.has_value(), {"fluid.dynamic_viscosity"},
        "fluid.alpha is set: the viscosity enters through alpha only");
   idle(c.geometry.kind == Geometry::Capsule, {"fluid_box.side"}, "scene.geometry = capsule");
   idle(!c.shell.youngs_modulus && c.shell.lattice == ShellLattice::Cubic, {"shell.layers"},

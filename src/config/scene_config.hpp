@@ -40,6 +40,11 @@ enum class ShellLattice { Cubic, SphereQuad };
 // density; the quadric kernel of LAMMPS's sph/rhosum for the density only.
 enum class SphKernel { Lucy, WendlandC2, Quadric };
 
+// Viscosity law of the fluid (src/sph/viscosity_law.hpp): Monaghan's artificial viscosity
+// (paper Eqs. 4-5, alpha from the dynamic viscosity), or Morris's laminar viscosity with the
+// dynamic viscosity itself.
+enum class ViscosityLaw { Artificial, Morris };
+
 // Force law of a shell bond (src/lsm/): harmonic (paper Eq. 8), or harmonic up
 // to soften_ratio x r0 and then softening linearly to zero force at break_ratio x r0.
 enum class BondLaw { Harmonic, Bilinear };
@@ -54,15 +59,16 @@ enum class BreakableBonds { All, Nearest };
 
 struct FluidParams {
   bool enabled = true;
-  double rest_density = 900.0;                 // kg/m^3, rho0
-  double sound_speed = 1.1;                    // m/s, c0
-  double dynamic_viscosity = 1e-3;             // Pa s, mu (kinematic nu = mu / rho0)
-  double support_ratio = 1.1;                  // h / dL, h = kernel support radius
-  double viscosity_b = 0.01;                   // -, b of Eq. 4
-  std::optional<double> alpha;                 // -, artificial viscosity; default 8 nu / (h c0) (Eq. 5)
-  std::optional<double> particle_mass;         // kg; default: the mass that gives rho0 in the bulk lattice
-  SphKernel kernel = SphKernel::Lucy;          // kernel of the forces (and by default the density)
-  SphKernel density_kernel = SphKernel::Lucy;  // kernel of the density sum
+  double rest_density = 900.0;                            // kg/m^3, rho0
+  double sound_speed = 1.1;                               // m/s, c0
+  double dynamic_viscosity = 1e-3;                        // Pa s, mu (kinematic nu = mu / rho0)
+  double support_ratio = 1.1;                             // h / dL, h = kernel support radius
+  double viscosity_b = 0.01;                              // -, b of Eq. 4
+  std::optional<double> alpha;                            // -, artificial viscosity; default 8 nu / (h c0) (Eq. 5)
+  std::optional<double> particle_mass;                    // kg; default: the mass that gives rho0 in the bulk lattice
+  SphKernel kernel = SphKernel::Lucy;                     // kernel of the forces (and by default the density)
+  SphKernel density_kernel = SphKernel::Lucy;             // kernel of the density sum
+  ViscosityLaw viscosity_law = ViscosityLaw::Artificial;  // -, how dynamic_viscosity acts
 };
 
 struct ShellParams {

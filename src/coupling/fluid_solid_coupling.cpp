@@ -19,18 +19,20 @@ void FluidSolidCoupling::add_forces(const ForceContext& ctx, ForceAccumulator& a
   const double m = sph_.fluid_mass(), c_sum = 2.0 * sph_.eos().sound_speed();
   const double h_sq_virtual = sph_.virtual_particles() ? h_sq : 0.0;
   with_kernel(sph_.kernel(), [&](const auto& w) {
-    const CouplingPair<std::decay_t<decltype(w)>> eval{p.density.data(),
-                                                       p.pressure.data(),
-                                                       ctx.velocity_estimate.data(),
-                                                       w,
-                                                       sph_.viscosity(),
-                                                       repulsion_,
-                                                       m,
-                                                       c_sum,
-                                                       h_sq_virtual,
-                                                       sigma_sq,
-                                                       no_slip_};
-    add_pair_forces(p, fs, p.fluid, eval, acc);
+    with_viscosity(sph_.viscosity(), [&](const auto& visc) {
+      const CouplingPair<std::decay_t<decltype(w)>, std::decay_t<decltype(visc)>> eval{p.density.data(),
+                                                                                       p.pressure.data(),
+                                                                                       ctx.velocity_estimate.data(),
+                                                                                       w,
+                                                                                       visc,
+                                                                                       repulsion_,
+                                                                                       m,
+                                                                                       c_sum,
+                                                                                       h_sq_virtual,
+                                                                                       sigma_sq,
+                                                                                       no_slip_};
+      add_pair_forces(p, fs, p.fluid, eval, acc);
+    });
   });
 }
 

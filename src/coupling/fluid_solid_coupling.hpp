@@ -11,6 +11,10 @@
 //    2 P_i/rho_i^2 (a mirror particle with P_j = P_i) made energy from nothing.
 //    Pi_ij (artificial viscosity with v_j = solid velocity) is the no-slip,
 //    dissipative part, dropped with coupling.no_slip = false (free slip).
+//    With fluid.viscosity_law = morris the no-slip part is Morris's force in
+//    place of Pi_ij, the virtual particle taken with the fluid's mass, viscosity
+//    and i's density (paper/DEVIATIONS.md D69):
+//      F_i = m_f^2 (2 mu) / rho_i^2 (r_ij . grad_i W) / (r_ij^2 + b h^2) (v_i - v_j)
 //    coupling.virtual_particles = false drops the virtual particles from the
 //    density and from here: Eq. 12 alone, as LAMMPS runs an exported scene.
 // 2. Repulsion, Eq. 12 (see repulsion/repulsive_pair.hpp), for r < sigma.
@@ -26,15 +30,16 @@ namespace capsim {
 
 // Pair evaluator of forces/pair_loop.hpp over the fluid_solid list (owner i
 // fluid, j solid): s = -m^2 (P_i/rho_i^2 + Pi_ij) dW/dr / r for r < h (virtual
-// particles on), plus Eq. 12's force_over_r for r < sigma.
+// particles on), plus Eq. 12's force_over_r for r < sigma; Visc is the viscosity
+// law (sph/viscosity_law.hpp), Morris's a non-central part in place of Pi_ij.
 // Values and raw pointers, not references: the pair loop keeps them in registers.
-template <typename Kernel>
+template <typename Kernel, typename Visc>
 struct CouplingPair {
   const double* density;   // kg/m^3, ParticleSystem::density
   const double* pressure;  // Pa, ParticleSystem::pressure
   const Vec3* v;           // m/s, velocity estimate (solids: their own)
   Kernel w;
-  ArtificialViscosity visc;
+  Visc visc;
   RepulsivePair repulsion;
   double m;             // kg, fluid (and virtual) particle mass
   double c_sum;         // m/s, 2 c0
@@ -42,6 +47,7 @@ struct CouplingPair {
   double sigma_sq;      // m^2, 0 without repulsion
   bool no_slip;
   static constexpr bool kStiffness = true, kEnergy = true, kSkipZero = true;
+  static constexpr bool kNonCentral = Visc::kNonCentral;
 
   struct Owner {
     Vec3 v;
@@ -57,8 +63,14 @@ struct CouplingPair {
     double s = 0;
     if (r_sq < h_sq_virtual) {
       const double r = std::sqrt(r_sq);
-      const double pi = no_slip ? visc.pi((o.v - v[j]).dot(d), r_sq, c_sum, 2.0 * o.rho) : 0.0;
-      s -= m * m * (o.p_over_rho_sq + pi) * w.gradient_over_r(r);
+      if constexpr (Visc::kNonCentral) {
+        const double g = w.gradient_over_r(r);
+        if (no_slip) out.noncentral = visc.force(o.v - v[j], r_sq, g, m * m, o.rho, o.rho);
+        s -= m * m * o.p_over_rho_sq * g;
+      } else {
+        const double pi = no_slip ? visc.pi((o.v - v[j]).dot(d), r_sq, c_sum, 2.0 * o.rho) : 0.0;
+        s -= m * m * (o.p_over_rho_sq + pi) * w.gradient_over_r(r);
+      }
     }
     if (r_sq < sigma_sq) {
       const double r = std::sqrt(r_sq);

@@ -3,7 +3,10 @@
 // pattern of HOOMD-blue's PotentialPair<Evaluator>). For every active owner i
 // of `owners` and every j of its list within the evaluator's cutoff:
 //   s = eval.pair(o, j, d, r_sq, out)  with d = x_i - x_j,
-//   F_i += s d, F_j -= s d  (so s > 0 repels),
+//   F_i += s d + n, F_j -= s d + n  (so s > 0 repels),
+// where n = out.noncentral (N) is the part of the pair force not along d (a
+// velocity-dependent law such as sph/morris_viscosity.hpp), added only by
+// evaluators with kNonCentral: the pair's forces stay equal and opposite.
 // plus out.stiffness (N/m) on both and out.energy (J) when the accumulator
 // tracks them. In parallel over owners (contiguous blocks, common/static_block.hpp),
 // each thread in its own buffers, so a fixed thread count gives the same sums
@@ -17,7 +20,8 @@
 //     (fills out.stiffness / out.energy only when out.want_stiffness / out.want_energy,
 //      which are compile-time constants in the loop)
 //   static constexpr bool kStiffness, kEnergy;  whether it fills out (else no stiffness/energy work)
-//   static constexpr bool kSkipZero;            whether s == 0 adds nothing (skips the two force adds)
+//   static constexpr bool kSkipZero;            whether s == 0 (and n == 0) adds nothing (skips the force adds)
+//   static constexpr bool kNonCentral;          whether it fills out.noncentral (else the loop never reads it)
 #include <cstdint>
 
 #include "common/bool_dispatch.hpp"
@@ -31,8 +35,9 @@ namespace capsim {
 // for it (want_*), so a pass that tracks neither computes neither.
 struct PairExtras {
   bool want_stiffness = false, want_energy = false;
-  double stiffness = 0;  // N/m, |d2U/dr2| of the pair
-  double energy = 0;     // J
+  double stiffness = 0;            // N/m, |d2U/dr2| of the pair
+  double energy = 0;               // J
+  Vec3 noncentral = Vec3::Zero();  // N, on i (minus on j), besides s d; read only with Eval::kNonCentral
 };
 
 namespace pair_loop_detail {
@@ -75,8 +80,9 @@ void pair_block(const ThreadArrays a, const Eval eval, const ParticleSystem& p, 
         }
       if constexpr (kEnergy) energy += out.energy;
       if constexpr (Eval::kSkipZero)
-        if (s == 0) continue;
-      const Vec3 f = s * d;
+        if (s == 0 && (!Eval::kNonCentral || out.noncentral.isZero(0.0))) continue;
+      Vec3 f = s * d;
+      if constexpr (Eval::kNonCentral) f += out.noncentral;
       fi += f;
       a.f[j] -= f;
     }

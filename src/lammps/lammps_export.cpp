@@ -192,11 +192,14 @@ std::set<std::string> carried_keys(const SceneConfig& c, bool sph) {
   if (c.integrator.mode == TimestepMode::Fixed) k.insert("integrator.timestep");
   if (sph) {
     for (const char* key : {"fluid.rest_density", "fluid.sound_speed", "fluid.support_ratio", "fluid.particle_mass",
-                            "fluid.kernel", "fluid.alpha"})
+                            "fluid.kernel", "fluid.viscosity_law"})
       k.insert(key);
-    if (!c.fluid.alpha) k.insert("fluid.dynamic_viscosity");
+    // Artificial: sph/taitwater's alpha and its b = 0.01; morris: sph/taitwater/morris's mu, no guard.
+    const bool morris = c.fluid.viscosity_law == ViscosityLaw::Morris;
+    if (!morris) k.insert("fluid.alpha");
+    if (morris || !c.fluid.alpha) k.insert("fluid.dynamic_viscosity");
     if (c.fluid.density_kernel == SphKernel::Quadric) k.insert("fluid.density_kernel");
-    if (c.fluid.viscosity_b == 0.01) k.insert("fluid.viscosity_b");
+    if (!morris && c.fluid.viscosity_b == 0.01) k.insert("fluid.viscosity_b");
     if (!c.coupling.virtual_particles) k.insert("coupling.virtual_particles");
   }
   return k;
@@ -218,7 +221,8 @@ std::string not_carried_because(const std::string& key) {
       {"coupling.virtual_particles", "capsim's virtual particles"},
       {"coupling.no_slip", "capsim's virtual particles"},
       {"fluid.density_kernel", "sph/rhosum sums with the quadric kernel"},
-      {"fluid.viscosity_b", "sph/taitwater's artificial viscosity has b = 0.01"},
+      {"fluid.viscosity_b",
+       "sph/taitwater's artificial viscosity has b = 0.01, sph/taitwater/morris's viscosity no guard"},
       {"repulsion.shift_force", "lj/cut and mie/cut keep Eq. 12's force jump"}};
   if (const auto it = why.find(key); it != why.end()) return it->second;
   if (key.rfind("output.", 0) == 0) return "capsim's output files (LAMMPS prints thermo)";

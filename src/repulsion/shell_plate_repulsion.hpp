@@ -13,7 +13,7 @@ namespace capsim {
 // Pair evaluator of forces/pair_loop.hpp: Eq. 12 for r < sigma.
 struct RepulsionPair {
   RepulsivePair law;  // a copy, which the pair loop keeps in registers
-  static constexpr bool kStiffness = true, kEnergy = true, kSkipZero = false;
+  static constexpr bool kStiffness = true, kEnergy = true, kSkipZero = false, kNonCentral = false;
   struct Owner {};
   Owner owner(const ParticleSystem&, std::uint32_t) const { return {}; }
   double cutoff_sq() const { return law.cutoff() * law.cutoff(); }

@@ -11,9 +11,10 @@
 namespace capsim {
 
 struct ArtificialViscosity {
-  double alpha;  // -
-  double h;      // m, kernel support
-  double b;      // -, singularity guard
+  static constexpr bool kNonCentral = false;  // central: a part of the pair scalar s (sph/viscosity_law.hpp)
+  double alpha;                               // -
+  double h;                                   // m, kernel support
+  double b;                                   // -, singularity guard
 
   double pi(double v_dot_r, double r_sq, double c_sum, double rho_sum) const {
     if (v_dot_r >= 0.0) return 0.0;

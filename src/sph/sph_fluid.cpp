@@ -4,12 +4,22 @@
 
 namespace capsim {
 
+namespace {
+
+FluidViscosity make_viscosity(const SphParams& p) {
+  const double guard_sq = p.viscosity_b * p.support * p.support;
+  if (p.viscosity_law == ViscosityLaw::Morris) return MorrisViscosity{2.0 * p.dynamic_viscosity, guard_sq};
+  return ArtificialViscosity{p.alpha, p.support, p.viscosity_b};
+}
+
+}  // namespace
+
 SphFluid::SphFluid(const SphParams& params, int threads)
     : params_(params),
       kernel_(make_force_kernel(params.kernel, params.support)),
       density_kernel_(make_density_kernel(params.density_kernel, params.support)),
       eos_(params.rest_density, params.sound_speed),
-      visc_{params.alpha, params.support, params.viscosity_b},
+      visc_(make_viscosity(params)),
       threads_(threads) {}
 
 void SphFluid::compute_density(const ForceContext& ctx) {

@@ -18,6 +18,8 @@ SphParams sph_params(const SceneConfig& c, double fluid_mass) {
   s.kernel = c.fluid.kernel;
   s.density_kernel = c.fluid.density_kernel;
   s.virtual_particles = c.coupling.virtual_particles;
+  s.viscosity_law = c.fluid.viscosity_law;
+  s.dynamic_viscosity = c.fluid.dynamic_viscosity;
   return s;
 }
 

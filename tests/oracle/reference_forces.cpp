@@ -76,6 +76,16 @@ double monaghan_pi(const SceneConfig& c, double v_dot_r, double r_sq, double rho
   return -c.alpha() * 2.0 * c.fluid.sound_speed * mu / (rho_i + rho_j);
 }
 
+bool morris(const SceneConfig& c) { return c.fluid.viscosity_law == ViscosityLaw::Morris; }
+
+// Morris's laminar viscosity (sph/morris_viscosity.hpp), force on i along v_ij = v_i - v_j:
+//   F_i = m_i m_j (2 mu) / (rho_i rho_j) (r dW/dr) / (r^2 + b h^2) v_ij.
+Vec3 morris_force(const SceneConfig& c, double mm, const Vec3& v_ij, double r, double dw, double rho_i, double rho_j) {
+  const double h = c.support_radius();
+  return mm * 2.0 * c.fluid.dynamic_viscosity / (rho_i * rho_j) * (r * dw) / (r * r + c.fluid.viscosity_b * h * h) *
+         v_ij;
+}
+
 // Eq. 12 (repulsion/repulsive_pair.hpp), optionally shifted by F(sigma) = eps (a - b) / sigma.
 struct Eq12 {
   double eps, sigma, a, b, f_sigma;
@@ -113,6 +123,13 @@ void add_pair(Term& t, std::size_t i, std::size_t j, const Vec3& d, double s, do
   t.force[j] -= s * d;
   t.force_scale[i] += scale;
   t.force_scale[j] += scale;
+}
+// A pair force not along d (the Morris viscosity): f on i, -f on j; scale |f| x the kernel's edge conditioning.
+void add_pair_force(Term& t, std::size_t i, std::size_t j, const Vec3& f, double conditioning) {
+  t.force[i] += f;
+  t.force[j] -= f;
+  t.force_scale[i] += f.norm() * conditioning;
+  t.force_scale[j] += f.norm() * conditioning;
 }
 void add_stiffness(Term& t, std::size_t i, std::size_t j, double k, double scale) {
   t.stiffness[i] += k;
@@ -195,7 +212,8 @@ Term sph_fluid(const State& s, const std::vector<double>& rho) {
       const double r_sq = d.squaredNorm();
       if (!(r_sq < h * h)) continue;
       const double r = std::sqrt(r_sq);
-      const double pi_ij = monaghan_pi(c, (s.velocity[i] - s.velocity[j]).dot(d), r_sq, rho[i], rho[j]);
+      const double pi_ij =
+          morris(c) ? 0.0 : monaghan_pi(c, (s.velocity[i] - s.velocity[j]).dot(d), r_sq, rho[i], rho[j]);
       const double pi = pressure(c, rho[i]), pj = pressure(c, rho[j]);
       const double mm = p.mass[i] * p.mass[j];
       // F_i = -m_i m_j (P_i/rho_i^2 + P_j/rho_j^2 + Pi_ij) grad_i W,  grad_i W = dW/dr (x_i - x_j)/r
@@ -206,6 +224,9 @@ Term sph_fluid(const State& s, const std::vector<double>& rho) {
           mm * ((std::abs(pi) + b) / (rho[i] * rho[i]) + (std::abs(pj) + b) / (rho[j] * rho[j]) + std::abs(pi_ij)) *
           std::abs(g) * r * edge_conditioning(c, r);
       add_pair(t, i, j, d, s_ij, scale);
+      if (morris(c))
+        add_pair_force(t, i, j, morris_force(c, mm, s.velocity[i] - s.velocity[j], r, force_dw(c, r), rho[i], rho[j]),
+                       edge_conditioning(c, r));
     }
   }
   return t;
@@ -229,8 +250,14 @@ Term coupling(const State& s, const std::vector<double>& rho) {
       const double r = std::sqrt(r_sq);
       if (c.coupling.virtual_particles && r_sq < h * h) {
         // Virtual particle j: F_i = -m_f^2 (P_i/rho_i^2 + Pi_ij) grad_i W, Pi_ij with v_j and rho_j = rho_i.
-        const double pi_ij =
-            c.coupling.no_slip ? monaghan_pi(c, (s.velocity[i] - s.velocity[j]).dot(d), r_sq, rho[i], rho[i]) : 0.0;
+        // Morris (D69): the virtual particle with the fluid's mass and viscosity and rho_j = rho_i.
+        const double pi_ij = c.coupling.no_slip && !morris(c)
+                                 ? monaghan_pi(c, (s.velocity[i] - s.velocity[j]).dot(d), r_sq, rho[i], rho[i])
+                                 : 0.0;
+        if (c.coupling.no_slip && morris(c))
+          add_pair_force(t, i, j,
+                         morris_force(c, m * m, s.velocity[i] - s.velocity[j], r, force_dw(c, r), rho[i], rho[i]),
+                         edge_conditioning(c, r));
         const double g = force_dw(c, r) / r;
         add_pair(t, i, j, d, -m * m * (pi / (rho[i] * rho[i]) + pi_ij) * g,
                  m * m * ((std::abs(pi) + b) / (rho[i] * rho[i]) + std::abs(pi_ij)) * std::abs(g) * r *
@@ -421,8 +448,9 @@ Limits stability_limits(const State& s, const Term& all, const std::vector<doubl
     const double x = rho_max / c.fluid.rest_density;
     const double sound = c.fluid.sound_speed * std::max(1.0, std::pow(x, 3));
     l.acoustic = length / (sound + v_max);
-    // The kinematic viscosity the artificial viscosity stands for, Eq. 5: nu = alpha h c0 / 8.
-    const double nu = c.alpha() * c.support_radius() * c.fluid.sound_speed / 8.0;
+    // The kinematic viscosity the artificial viscosity stands for, Eq. 5: nu = alpha h c0 / 8; Morris's mu / rho0.
+    const double nu = morris(c) ? c.fluid.dynamic_viscosity / c.fluid.rest_density
+                                : c.alpha() * c.support_radius() * c.fluid.sound_speed / 8.0;
     if (nu > 0) l.viscous = length * length / (8.0 * nu);
   }
   if (omega_sq > 0) l.stiffness = 2.0 / std::sqrt(omega_sq);

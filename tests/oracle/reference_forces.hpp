@@ -4,7 +4,7 @@
 // pairs (or all bonds), with no neighbour list, cell grid, thread, buffer or
 // fusion, and the formulas written out again from the evaluator headers
 // (kernels/lucy_kernel.hpp, kernels/quadric_kernel.hpp, sph/tait_eos.hpp,
-// sph/artificial_viscosity.hpp, sph/sph_fluid.hpp, lsm/harmonic_bond.hpp,
+// sph/artificial_viscosity.hpp, sph/morris_viscosity.hpp, sph/sph_fluid.hpp, lsm/harmonic_bond.hpp,
 // repulsion/repulsive_pair.hpp, repulsion/repulsive_wall.hpp,
 // repulsion/wall_repulsion.hpp, coupling/fluid_solid_coupling.hpp, the dt
 // bounds of forces/dt_limits.hpp and the terms' add_dt_limits), not calling them: the oracle checks the
@@ -86,7 +86,7 @@ std::vector<std::size_t> bonds_to_break(const State& s);
 // from the oracle's forces, stiffness and densities; `plate_stiffness` is the
 // upper plate's contact stiffness (N/m, force drive only). 1e300: no bound.
 struct Limits {
-  // Slow class, the SPH fluid-fluid term's: h / (c + v_max) and h^2 / (8 nu).
+  // Slow class, the SPH fluid-fluid term's: h / (c + v_max) and h^2 / (8 nu) (nu of the viscosity law).
   double acoustic = 1e300, viscous = 1e300;  // s
   // Fast class: 2 / omega, omega^2 the largest of the Gershgorin bound of the stiff terms'
   // summed stiffness (bonds, repulsion, coupling contact, walls) and the force-driven plate's 2 K / M.
