@@ -7,7 +7,6 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
-
 #include <cmath>
 #include <random>
 
@@ -220,8 +219,10 @@ double shear_wave_rate(double support_ratio, int ny, double decay_times) {
   }
   // The lists were built once: every particle must have stayed well inside half the skin.
   double moved = 0;
-  for (std::uint32_t i = 0; i < real; ++i)
-    moved = std::max(moved, std::abs(s.p.position[i].x() - ((i / (ny * nz)) + 0.5) * dl));
+  for (std::uint32_t i = 0; i < real; ++i) {
+    const std::uint32_t ix = i / static_cast<std::uint32_t>(ny * nz);  // the lattice column i started in
+    moved = std::max(moved, std::abs(s.p.position[i].x() - (ix + 0.5) * dl));
+  }
   EXPECT_LT(moved, 0.01 * h);
   return std::log(a0 / wave_amplitude()) / (double(steps) * dt);
 }
@@ -250,7 +251,8 @@ TEST(MorrisViscosity, AtThePapersSupportTheLatticeSumSetsTheRate) {
   const LucyKernel w(h);
   const double rho = m * (w.value(0) + 6 * w.value(dl));
   const double g = w.gradient_over_r(dl);
-  const double lattice = 2 * (m / (rho * rho)) * 2 * kMu * (-dl * dl * g) / (dl * dl + kB * h * h) * (1 - std::cos(k * dl));
+  const double lattice =
+      2 * (m / (rho * rho)) * 2 * kMu * (-dl * dl * g) / (dl * dl + kB * h * h) * (1 - std::cos(k * dl));
   const double rate = shear_wave_rate(1.1, 32, 0.05);
   EXPECT_NEAR(rate / lattice, 1.0, 0.01) << "measured " << rate << " 1/s, lattice sum " << lattice << " 1/s";
   std::printf("h = 1.1 dL: measured rate / nu k^2 = %.4f (lattice sum %.4f)\n", rate / (nu * k * k),

@@ -128,13 +128,14 @@ int cmd_check(int argc, char** argv) {
   const Scene s = build_scene(c);  // refuses a scene too large for this machine first
   const SceneSizeEstimate e = estimate_scene_size(c);
   const std::optional<double> available = available_memory_bytes();
+  const bool morris = c.fluid.viscosity_law == ViscosityLaw::Morris;  // no alpha (fluid.viscosity_law)
   std::printf(
       "scene ok: %s\nfluid %u, shell %u, plate %u particles, %zu bonds\nkb = %.6g N/m, h = %.6g m, "
-      "sigma = %.6g m, alpha = %.6g, fluid mass = %.6g kg\nmemory estimate %s (%s available)\n",
+      "sigma = %.6g m, %s = %.6g, fluid mass = %.6g kg\nmemory estimate %s (%s available)\n",
       c.name.c_str(), s.particles.fluid.size(), s.particles.shell.size(),
       s.particles.lower_plate.size() + s.particles.upper_plate.size(), s.bonds.size(), c.shell.kb(), c.support_radius(),
-      c.sigma(), c.alpha(), s.fluid_particle_mass, format_bytes(e.bytes).c_str(),
-      available ? format_bytes(*available).c_str() : "unknown");
+      c.sigma(), morris ? "Morris viscosity mu (Pa s)" : "alpha", morris ? c.fluid.dynamic_viscosity : c.alpha(),
+      s.fluid_particle_mass, format_bytes(e.bytes).c_str(), available ? format_bytes(*available).c_str() : "unknown");
   if (c.geometry.kind == Geometry::Capsule && c.shell.lattice == ShellLattice::SphereQuad) print_sphere_quad(c);
   std::printf("\n%s", c.resolved_ini.c_str());
   const std::vector<IdleKey> idle = idle_keys(c);
