@@ -24,6 +24,7 @@
 #                                          docs/cluster.md); LAUNCH=local (default) runs them here.
 #                                          SBATCH_ARGS='--qos=x', SBATCH_PARTITION, SBATCH_ACCOUNT
 #   make -C paper map [MAP_N=20]           the designer's map over kb x r_max (QUICK: 3 x 3)
+#   make -C paper dist                     the source archive of HEAD, its sha256 and a deposit's metadata (../dist/)
 #   make -C paper experiments              beyond the paper: capsim against shell theory and published
 #                                          single-capsule experiments (docs/theory.md; QUICK=1 in CI)
 #
@@ -447,3 +448,10 @@ $(EXP_OUT)/theory.md $(EXP_OUT)/theory.tsv &: $(SCRIPTS)/theory_compare.py $(SCR
 
 clean-experiments:
 	rm -rf $(EXPDIR) $(EXP_OUT)
+
+# ---------------------------------------------------------------- dist
+# The source archive of HEAD with its sha256 and a deposit's metadata, in ../dist/ (scripts/dist;
+# refuses a tree with uncommitted changes).
+.PHONY: dist
+dist:
+	$(PY) ../scripts/dist
