@@ -31,7 +31,7 @@ import sys
 ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 NEVER_PENDING = ("README.md", "ARTIFACT.md")
 
-NUM = r"\d[\d,]*(?:\.\d+)?"
+NUM = r"\d(?:[\d,]*\d)?(?:\.\d+)?"
 # Longest units first, so "CPU s" is not read as "CPU" + "s" and "min" not as "m".
 UNIT = (r"ms/step|us/step|s/step|particle-steps/s|steps/s|CPU hours?|CPU minutes?|CPU s|"
         r"s of CPU|seconds|second|minutes|minute|min|hours|hour|ms|s|h")

@@ -157,6 +157,14 @@ set_tests_properties(bad_input PROPERTIES LABELS bad_input TIMEOUT 900)
 # LICENSE, CITATION.cff (CFF 1.2.0 keys and types, parsed with python3-yaml) and the README's How to cite.
 add_test(NAME citation COMMAND /usr/bin/python3 -B ${CMAKE_CURRENT_SOURCE_DIR}/citation_test.py)
 
+# Every figure of time or speed in README.md, ARTIFACT.md and docs/ is an entry of docs/measured.json
+# (scripts/check_measured_figures.py; scripts/measure_time and scripts/collect_measured.py write the file):
+# on made-up documents and run folders, then on this tree.
+add_test(NAME measured_figures COMMAND /usr/bin/python3 -B ${CMAKE_CURRENT_SOURCE_DIR}/measured_figures_test.py)
+
+# scripts/dist: the source archive of HEAD with its sha256 and the deposit's metadata; a dirty tree refused.
+add_test(NAME dist COMMAND /usr/bin/python3 -B ${CMAKE_CURRENT_SOURCE_DIR}/dist_test.py)
+
 # The cluster workflow (docs/cluster.md): the paper stage's runs, a reading run and `capsim design --launcher srun` on a real one-node SLURM
 # cluster (scripts/slurm-local, Debian's slurmctld/slurmd as root), bit for bit against the same runs made here;
 # scancel after a checkpoint, then the rerun continues it. Skipped (77) only without the SLURM binaries.

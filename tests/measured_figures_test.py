@@ -14,6 +14,7 @@ ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)),
 CHECK = os.path.join(ROOT, "scripts", "check_measured_figures.py")
 COLLECT = os.path.join(ROOT, "scripts", "collect_measured.py")
 MEASURE = os.path.join(ROOT, "scripts", "measure_time")
+TABLES = os.path.join(ROOT, "scripts", "measured_tables.py")
 M = "<!-- m:"  # the marker's opening, joined at run time so this file's text is no document
 
 
@@ -80,7 +81,7 @@ class MadeUpDocuments(unittest.TestCase):
 
     def test_settings_and_simulated_time_are_no_figures(self):
         self.assertPasses(f"a progress line every 10 s{M}setting -->; dt = 1e-10 s; 2.5e-5 s of plate travel;"
-                          " a plate at 0.1 m/s; 3 x 3 runs; <!-- a note: 5 s -->\n")
+                          " a plate at 0.1 m/s; 3 x 3 runs; units (1, s); <!-- a note: 5 s -->\n")
 
     def test_pending_documents_may_only_fall(self):
         text = "took 5 s and 7 s\n"
@@ -162,9 +163,32 @@ class MeasureTime(unittest.TestCase):
             self.assertNotIn("bad.wall_s", json.load(f)["figures"])
 
 
+class Tables(unittest.TestCase):
+    def test_blocks_written_from_measured_json_and_checked(self):
+        d = tree({"ARTIFACT.md": "x\n<!-- begin measured:claims -->\nold\n<!-- end measured:claims -->\ny\n"},
+                 figures={"claims.full.C4.core_s": entry(1234.5), "claims.full.C4.runs": entry(1, "runs"),
+                          "claims.quick.C4.core_s": entry(48.25)})
+        doc, meas = os.path.join(d, "ARTIFACT.md"), os.path.join(d, "docs", "measured.json")
+        args = [sys.executable, "-B", TABLES, "--doc", doc, "--measured", meas]
+        self.assertEqual(subprocess.run(args + ["--check"], capture_output=True).returncode, 1)  # stale
+        self.assertEqual(subprocess.run(args).returncode, 0)
+        self.assertEqual(subprocess.run(args + ["--check"], capture_output=True).returncode, 0)
+        with open(doc) as f:
+            text = f.read()
+        self.assertIn(f"| C4 | 1 | 20.6 min{M}claims.full.C4.core_s --> | 48.2 s{M}claims.quick.C4.core_s --> |",
+                      text)
+        self.assertIn("| C5 | - | not measured yet | not measured yet |", text)
+        self.assertTrue(text.startswith("x\n") and text.endswith("\ny\n"))
+        self.assertEqual(check(d).returncode, 0)  # the written figures pass the figure check
+
+
 class RealTree(unittest.TestCase):
     def test_documents_against_measured_json(self):
         r = check(ROOT)
+        self.assertEqual(r.returncode, 0, r.stdout)
+
+    def test_artifact_tables_are_current(self):
+        r = subprocess.run([sys.executable, "-B", TABLES, "--check"], capture_output=True, text=True)
         self.assertEqual(r.returncode, 0, r.stdout)
 
 
