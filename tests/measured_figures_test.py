@@ -147,7 +147,10 @@ class MeasureTime(unittest.TestCase):
     def test_records_a_command_and_refuses_a_failed_one(self):
         out = os.path.join(tempfile.mkdtemp(), "measured.json")
         r = subprocess.run([sys.executable, "-B", MEASURE, "--file", out, "nap", "--", "sleep", "0.3"],
-                           capture_output=True, text=True)
+                           capture_output=True, text=True, cwd=ROOT)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        r = subprocess.run([sys.executable, "-B", MEASURE, "--file", out, "nap_in_paper", "--", "true"],
+                           capture_output=True, text=True, cwd=os.path.join(ROOT, "paper"))
         self.assertEqual(r.returncode, 0, r.stderr)
         with open(out) as f:
             fig = json.load(f)["figures"]
@@ -156,6 +159,7 @@ class MeasureTime(unittest.TestCase):
         self.assertIn("before", fig["nap.wall_s"]["load_average"])
         self.assertIn("nap.cpu_s", fig)
         self.assertIn("nap.peak_rss_mib", fig)
+        self.assertEqual(fig["nap_in_paper.wall_s"]["command"], "(cd paper && true)")  # as run from the root
         r = subprocess.run([sys.executable, "-B", MEASURE, "--file", out, "bad", "--", "false"],
                            capture_output=True, text=True)
         self.assertEqual(r.returncode, 1)
