@@ -30,7 +30,7 @@ def fig(figures, key, unit="s"):
     if unit == "s":
         text = f"{v / 60:.1f} min" if v >= 600 else (f"{v:.0f} s" if v >= 100 else f"{v:.1f} s")
     elif unit == "MiB":
-        text = f"{v:.0f} MiB"
+        return f"{v:.0f} MiB"  # not a time: no marker (the table is checked as a whole, --check)
     else:
         return f"{v:,}" if isinstance(v, int) else f"{v}"
     return f"{text}<!-- m:{key} -->"
@@ -41,33 +41,34 @@ def when(figures, key):
     if e is None:
         return "-"
     load = e.get("load_average")
-    load_text = f", load {load['before']}-{load['after']}" if isinstance(load, dict) else ""
+    load_text = f", load average {load['before']} at the start, {load['after']} at the end" if isinstance(load, dict) else ""
     return f"{e['date'][:10]}, {str(e['commit'])[:7]}{load_text}"
 
 
 def stages(figures):
+    def total(command, what, key):
+        return (command, what, "-", "-", fig(figures, key), "-", when(figures, key))
     rows = [
         ("`make -C paper QUICK=1 -j2 all`, from empty folders",
          "the 11 runs and the preset's 11 at dL = 1.6 um, figures, tables, REPORT-quick",
-         fig(figures, "quick_stage.wall_s"), fig(figures, "quick_stage.cpu_s"),
+         fig(figures, "quick_stage.wall_s"), fig(figures, "quick_stage.cpu_s"), "-",
          fig(figures, "quick_stage.peak_rss_mib", "MiB"), when(figures, "quick_stage.wall_s")),
-        ("`make -C paper runs` (full resolution)", "the 11 runs, one thread each",
-         "-", fig(figures, "totals.full.literal.core_s"), "-", when(figures, "totals.full.literal.core_s")),
-        ("`make -C paper preset` (full)", "the preset's 11 runs (part of `all`)",
-         "-", fig(figures, "totals.full.preset.core_s"), "-", when(figures, "totals.full.preset.core_s")),
-        ("`make -C paper readings` (full), beyond the two above",
-         "the readings study's other runs (what `make -C paper` adds to `SKIP_READINGS=1`)",
-         "-", fig(figures, "totals.full.readings_extra.core_s"), "-",
-         when(figures, "totals.full.readings_extra.core_s")),
+        total("`make -C paper QUICK=1 runs`", "its 11 runs", "totals.quick.literal.core_s"),
+        total("`make -C paper QUICK=1 preset`", "its preset's 11 runs", "totals.quick.preset.core_s"),
+        total("`make -C paper runs` (full resolution)", "the 11 runs", "totals.full.literal.core_s"),
+        total("`make -C paper preset` (full)", "the preset's 11 runs (part of `all`)", "totals.full.preset.core_s"),
+        total("`make -C paper readings` (full), beyond the two above",
+              "the readings study's other 84 runs (what `make -C paper` adds to `SKIP_READINGS=1`)",
+              "totals.full.readings_extra.core_s"),
     ]
-    out = ["| command | what it runs | wall | CPU | peak memory of one process | measured (date, commit, load) |",
-           "|---|---|---|---|---|---|"]
+    out = ["| command | what it runs | wall | CPU | the runs' wall x threads, summed | peak memory of one process | "
+           "measured (date, commit, load) |", "|---|---|---|---|---|---|---|"]
     out += ["| " + " | ".join(r) + " |" for r in rows]
     return out
 
 
 def claims(figures):
-    out = ["| claim | runs | CPU, full resolution | CPU, QUICK |", "|---|---:|---:|---:|"]
+    out = ["| claim | runs | wall x threads, full resolution | wall x threads, QUICK |", "|---|---:|---:|---:|"]
     for c in collect_measured.CLAIMS:
         runs = figures.get(f"claims.full.{c}.runs") or figures.get(f"claims.quick.{c}.runs")
         out.append(f"| {c} | {runs['value'] if runs else '-'} | {fig(figures, f'claims.full.{c}.core_s')} | "
