@@ -15,6 +15,12 @@ paper/runs[-quick]/readings/READING/NAME/summary.json of the readings study, and
                                                   the preset): what `make -C paper` adds over
                                                   SKIP_READINGS=1
 
+  scripts/collect_measured.py --bench FILE [--command "capsim bench ... --json -o FILE"]
+
+reads instead the JSON lines of `capsim bench --json -o FILE` and writes, per scene and thread count,
+bench.SCENE.tTHREADS.ms_per_step and .particle_steps_per_second (the median of the repeats), with
+the command given (it is not in the file) and the binary's commit from the file.
+
 core_s is wall_seconds x threads, the core-seconds a run held (summary.json has no CPU time); a
 total is written only when every run it sums has completed, and a run only when its status is
 "completed". Each entry's date is when its summary.json was written, its commit the binary's
@@ -136,14 +142,47 @@ def collect(paper, mode, info):
     return figures
 
 
+def collect_bench(path, command, info):
+    """{key: entry} of one `capsim bench --json` output file (one JSON object a line)."""
+    date = datetime.datetime.fromtimestamp(os.path.getmtime(path), datetime.timezone.utc).strftime(
+        "%Y-%m-%dT%H:%M:%SZ")
+    figures = {}
+    with open(path, encoding="utf-8") as f:
+        for n, line in enumerate(f, 1):
+            if not line.strip():
+                continue
+            try:
+                b = json.loads(line)
+                scene = os.path.splitext(os.path.basename(b["scene"]))[0]
+                key = f"bench.{scene}.t{b['threads']}"
+                values = (("ms_per_step", round(b["ms_per_step"], 4), "ms/step"),
+                          ("particle_steps_per_second", round(b["particle_steps_per_second"]), "particle-steps/s"))
+            except (ValueError, KeyError, TypeError) as e:
+                raise SystemExit(f"collect_measured: {path}:{n}: not a capsim bench --json line ({e})")
+            for name, value, unit in values:
+                figures[f"{key}.{name}"] = measured.entry(value, unit, command, date=date, machine_info=info,
+                                                          commit_id=run_commit(b),
+                                                          note=f"median of {b.get('repeats')} repeats of "
+                                                               f"{b.get('steps')} steps")
+    return figures
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--mode", action="append", choices=sorted(RUNDIR))
     p.add_argument("--paper", default=os.path.join(measured.ROOT, "paper"))
     p.add_argument("--file", default=measured.DEFAULT_FILE)
+    p.add_argument("--bench", help="a `capsim bench --json -o FILE` output to collect instead of the runs")
+    p.add_argument("--command", help="with --bench: the command that wrote it")
     a = p.parse_args()
     data = measured.load(a.file)
     info = measured.machine()
+    if a.bench:
+        new = collect_bench(a.bench, a.command or f"capsim bench --json -o {os.path.basename(a.bench)}", info)
+        data["figures"].update(new)
+        measured.save(data, a.file)
+        print(f"collect_measured: {a.bench}: {len(new)} entries", file=sys.stderr)
+        return 0
     for mode in a.mode or sorted(RUNDIR):
         prefixes = tuple(f"{kind}.{mode}." for kind in ("runs", "readings", "claims", "totals"))
         data["figures"] = {k: v for k, v in data["figures"].items() if not k.startswith(prefixes)}

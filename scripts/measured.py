@@ -15,7 +15,7 @@ import subprocess
 
 ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 DEFAULT_FILE = os.path.join(ROOT, "docs", "measured.json")
-UNITS = ("s", "MiB", "steps", "threads", "particle-steps/s", "runs", "x")
+UNITS = ("s", "ms/step", "MiB", "steps", "threads", "particle-steps/s", "runs", "x")
 
 
 def load(path=DEFAULT_FILE):

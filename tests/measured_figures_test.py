@@ -143,6 +143,39 @@ class Collector(unittest.TestCase):
             self.assertIn("cores", e["machine"])
 
 
+    def test_bench_output(self):
+        d = tempfile.mkdtemp()
+        bench, out = os.path.join(d, "bench.json"), os.path.join(d, "measured.json")
+        lines = [{"scene": "paper/scenes/validation.ini", "threads": 2, "steps": 300, "repeats": 5,
+                  "ms_per_step": 0.70512, "particle_steps_per_second": 22351234.6,
+                  "provenance": {"commit": "a" * 40, "dirty": True}}, {"scene": "fluid-box-1e6", "threads": 1,
+                  "ms_per_step": 95.0, "particle_steps_per_second": 1.05e7, "provenance": {}}]
+        with open(bench, "w") as f:
+            f.write("".join(json.dumps(x) + "\n" for x in lines))
+        r = subprocess.run([sys.executable, "-B", COLLECT, "--bench", bench, "--command", "capsim bench --json",
+                            "--file", out], capture_output=True, text=True)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        with open(out) as f:
+            fig = json.load(f)["figures"]
+        e = fig["bench.validation.t2.ms_per_step"]
+        self.assertEqual((e["value"], e["unit"], e["commit"], e["command"]),
+                         (0.7051, "ms/step", "a" * 40 + "-dirty", "capsim bench --json"))
+        self.assertEqual(fig["bench.fluid-box-1e6.t1.particle_steps_per_second"]["value"], 10500000)
+        with open(bench, "a") as f:
+            f.write("not json\n")
+        r = subprocess.run([sys.executable, "-B", COLLECT, "--bench", bench, "--file", out],
+                           capture_output=True, text=True)
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("bench.json:3: not a capsim bench --json line", r.stderr)
+        # a figure in ms/step is checked against it like any other
+        d2 = tree({"README.md": f"0.705 ms/step{M}bench.validation.t2.ms_per_step -->\n"}, figures=fig)
+        self.assertEqual(check(d2).returncode, 0)
+        d3 = tree({"README.md": f"0.71 ms/step{M}bench.validation.t2.ms_per_step -->\n"}, figures=fig)
+        self.assertEqual(check(d3).returncode, 0)
+        d4 = tree({"README.md": f"0.70 ms/step{M}bench.validation.t2.ms_per_step -->\n"}, figures=fig)
+        self.assertEqual(check(d4).returncode, 1)
+
+
 class MeasureTime(unittest.TestCase):
     def test_records_a_command_and_refuses_a_failed_one(self):
         out = os.path.join(tempfile.mkdtemp(), "measured.json")
