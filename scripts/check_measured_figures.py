@@ -14,8 +14,9 @@ sourced when an HTML comment right after it names its entry:
 (one key per number of the figure). The written number, in its unit, must equal the entry's value
 rounded to as many decimals as it is written with; "about", "~" or "." do not loosen that. A number
 that is a setting, not a measurement (a progress line every 10 s, a time limit), is marked
-<!-- m:setting -->. Numbers written in scientific notation (dt = 1e-10 s) are simulated time, not
-computing time, and are not figures here.
+<!-- m:setting -->, and one that only looks like a time (a length w = 2 h) <!-- m:not-time -->.
+Numbers written in scientific notation (dt = 1e-10 s) are simulated time, not computing time, and are
+not figures here.
 
 Documents not yet converted are listed in the pending file (tests/measured_figures_pending.tsv:
 document, count of unsourced figures allowed); the count may only fall, and README.md and ARTIFACT.md
@@ -118,7 +119,7 @@ def check_document(path, figures):
                 findings.append((n, f"figure {fig.group(0)!r} has no <!-- m:KEY --> from measured.json"))
                 continue
             keys = marker.group("body").split()
-            if keys == ["m:setting"]:
+            if keys in (["m:setting"], ["m:not-time"]):
                 continue
             if not all(k.startswith("m:") for k in keys):
                 findings.append((n, f"marker {marker.group(0).strip()!r}: every key starts with m:"))

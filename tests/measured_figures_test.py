@@ -81,7 +81,8 @@ class MadeUpDocuments(unittest.TestCase):
 
     def test_settings_and_simulated_time_are_no_figures(self):
         self.assertPasses(f"a progress line every 10 s{M}setting -->; dt = 1e-10 s; 2.5e-5 s of plate travel;"
-                          " a plate at 0.1 m/s; 3 x 3 runs; units (1, s); <!-- a note: 5 s -->\n")
+                          " a plate at 0.1 m/s; 3 x 3 runs; units (1, s); <!-- a note: 5 s -->\n"
+                          f"the pole moves by w = 2 h{M}not-time -->\n")
 
     def test_pending_documents_may_only_fall(self):
         text = "took 5 s and 7 s\n"
