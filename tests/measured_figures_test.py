@@ -225,6 +225,19 @@ class RealTree(unittest.TestCase):
         r = check(ROOT)
         self.assertEqual(r.returncode, 0, r.stdout)
 
+    def test_every_entry_says_how_it_was_measured(self):
+        sys.path.insert(0, os.path.join(ROOT, "scripts"))
+        import measured
+        with open(os.path.join(ROOT, "docs", "measured.json")) as f:
+            figures = json.load(f)["figures"]
+        self.assertTrue(figures)
+        for key, e in figures.items():
+            self.assertTrue({"value", "unit", "command", "commit", "machine", "date"} <= set(e), key)
+            self.assertIn(e["unit"], measured.UNITS, key)
+            self.assertTrue({"cores", "cpu"} <= set(e["machine"]), key)
+            self.assertRegex(e["date"], r"^\d{4}-\d{2}-\d{2}T\d{2}:\d{2}:\d{2}Z$", key)
+            self.assertRegex(e["commit"], r"^[0-9a-f]{40}", key)
+
     def test_artifact_tables_are_current(self):
         r = subprocess.run([sys.executable, "-B", TABLES, "--check"], capture_output=True, text=True)
         self.assertEqual(r.returncode, 0, r.stdout)
