@@ -314,6 +314,8 @@ READING_SUMM := $(shell READINGS='$(READINGS)' $(PYTHON) -B -c "import sys; sys.
 READING_DEPS := $(SCRIPTS)/readings.py $(SCRIPTS)/reading_run.py readings.tsv $(REF)/claim_groups.tsv
 # READINGS="plate-1 c0-1100-plate-1": only those (and the readings whose empty shell they use).
 export READINGS
+# READING_CAPSULES="V,B,E": those capsules only, the grid left out (scripts/readings.py).
+export READING_CAPSULES
 
 readings: $(FIGDIR)/readings.md
 
@@ -368,9 +370,9 @@ $(FIGDIR)/readings-noise.json: $(call base_summ) $(SCRIPTS)/readings_noise.py $(
 
 # ------------------------------------------------------------ inverse reading
 # kb and r_max free (scripts/inverse.py): `capsim design` on each kb 4.67 capsule of the best reading,
-# the search at dL = 1.6 um (ten full-resolution runs a capsule would be about 1.5 CPU hours).
+# the search at dL = 1.6 um (eight full-resolution runs a capsule would be about 1.5 CPU hours); bounds wide enough for forces 4-40 x the literal ones.
 INVERSE_SETS := --set lattice.spacing=1.6e-6 --set run.end_displacement=0.75
-INVERSE_ARGS := --free kb,r_max --tolerance 0.05 --jobs 2 --max-runs 10 --noise-runs 0 $(INVERSE_SETS)
+INVERSE_ARGS := --free kb,r_max --bounds kb=1:500,r_max=1.01:1.6 --tolerance 0.05 --jobs 2 --max-runs 8 --noise-runs 0 $(INVERSE_SETS)
 .PHONY: inverse
 inverse: $(FIGDIR)/inverse.md
 $(RUNDIR)/inverse/V/design.json: scenes/$(PRESET)/validation.ini $(RUNDIR)/.run-options

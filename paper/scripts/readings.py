@@ -28,6 +28,9 @@ second is reported beside the error's noise floor (--noise); inside it, no
 single best is named. Each reading's runs are read under its force
 definition (plate, both plates, or the applied load).
 
+Environment: READINGS="a b" only those readings (and those whose runs they read); READING_CAPSULES="V,B,E"
+only those capsules of every reading (a study without the grid: the grid's claims are then "not run").
+
 usage: readings.py --runs RUNDIR --mode full|quick --ref REFDIR --out FIGDIR/readings
 """
 import os
@@ -50,6 +53,10 @@ CAPSULES = {"V": ["validation"], "B": ["grid-kb4.67-rmax1.03"], "E": ["empty-she
 def readings(select=True):
     """The readings of paper/readings.tsv, or (select) those named in $READINGS (space-separated)."""
     only = os.environ.get("READINGS", "").split() if select else []
+    # READING_CAPSULES="V,B,E": a study of only those capsules (no grid), whatever the table says.
+    kinds = set(os.environ.get("READING_CAPSULES", "").split(",")) - {""} or set(CAPSULES)
+    if kinds - set(CAPSULES):
+        cr.die("READING_CAPSULES=%s: expected some of %s" % (",".join(sorted(kinds)), ",".join(CAPSULES)))
     out = []
     with open(TABLE) as f:
         for line in f:
@@ -64,7 +71,7 @@ def readings(select=True):
                 cr.die("paper/readings.tsv, reading '%s': force '%s' (one of %s), rank '%s' (one of %s)" % (
                     r["name"], r["force"], ", ".join(rf.FORCE_DEFINITIONS), r["rank"], ", ".join(RANKS)))
             r["sets"] = [] if r["sets"] == "-" else r["sets"].split()
-            r["capsules"] = [n for c in r["capsules"].split(",") for n in CAPSULES[c]]
+            r["capsules"] = [n for c in r["capsules"].split(",") if c in kinds for n in CAPSULES[c]]
             r["runs_from"] = r["name"] if r["runs_from"] == "-" else r["runs_from"]
             r["block"] = int(r["block"])
             out.append(r)
