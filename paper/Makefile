@@ -306,6 +306,12 @@ ifeq ($(MODE),full)
 	cp $(FIGDIR)/readings-noise.json $(FIGDIR)/readings-noise.md $(REFOUT)/$(MODE)/
 endif
 
+# The readings study alone as the reference's readings (reference/readings.*, its noise floor and the
+# inverse reading), with the commit and binary that made it.
+.PHONY: reference-readings
+reference-readings: $(FIGDIR)/readings.md $(FIGDIR)/inverse.md
+	$(PY) $(SCRIPTS)/keep_reference.py --readings --figdir $(FIGDIR) --capsim $(CAPSIM) --out $(REFOUT)
+
 # ------------------------------------------------------------ readings
 # Which reading of the paper's gaps reproduces it (paper/readings.tsv,
 # scripts/readings.py): the validation capsule, the r_max = 1.03 capsule and

@@ -19,8 +19,9 @@ LABEL = {"V": "validation capsule (C3, C4)", "B": "r_max = 1.03 capsule (C1, C2)
 def found(design):
     """(kb N/m, r_max, achieved {target: value}, status, runs) of a design.json."""
     res = design["result"]
-    shell = res.get("shell") or {}
-    return (shell.get("kb"), shell.get("r_max"), res.get("achieved") or {}, res["status"], len(design["runs"]))
+    par = res.get("parameters") or {}
+    return (par.get("kb"), par.get("r_max"), res.get("achieved") or {}, res["status"], len(design["runs"]),
+            res.get("relative_error") or {})
 
 
 def consistent(kb_v, kb_b, tol=0.1):
@@ -32,18 +33,21 @@ def lines_of(designs, sets):
     rows = []
     kbs = {}
     for cap, d in sorted(designs.items()):
-        kb, rmax, ach, status, n = found(d)
+        kb, rmax, ach, status, n, err = found(d)
         kbs[cap] = kb
         pkb, prmax, pd, pf = PRINTED[cap]
         rows.append([LABEL[cap], status, "%d" % n,
                      "-" if kb is None else "%.3g (%.2f x %g)" % (kb, kb / pkb, pkb),
                      "-" if rmax is None else "%.4g (printed %g)" % (rmax, prmax),
-                     ", ".join("%s %.4g" % (k, v) for k, v in sorted(ach.items())) or "-"])
+                     ", ".join("%s %.4g (%+.0f %%)" % (k, v, 100 * err.get(k, float("nan")))
+                               for k, v in sorted(ach.items())) or "-"])
     verdict = ("one consistent pair exists: both searches land within 10 % on kb" if consistent(kbs.get("V"), kbs.get("B"))
                else "no consistent pair: the two capsules need kb values more than 10 % apart (or a search did not converge)")
     return ["## The inverse reading (fitted, not ranked)", "",
             "`capsim design` with kb and r_max free, targets the paper's rupture displacement and breaking load of "
-            "each kb = 4.67 N/m capsule, under the best fluid reading; every run with `%s`. It is fitted to the "
+            "each kb = 4.67 N/m capsule, under the best fluid reading; every run with `%s` (the search at a coarser "
+            "lattice than the paper's: its kb and r_max are that lattice's). The best run of each search is shown, "
+            "with its error against the targets when the search stopped before its 5 %% tolerance. It is fitted to the "
             "targets: reported, never ranked." % " ".join(sets), ""] + tb.markdown_table(
         ["capsule", "design status", "runs", "kb found (N/m)", "r_max found", "achieved"], rows) + [
         "", "Both capsules are printed with kb = 4.67 N/m: %s." % verdict, ""]

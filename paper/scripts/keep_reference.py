@@ -20,6 +20,7 @@ import os
 import re
 import shutil
 import subprocess
+import sys
 
 from PIL import Image  # Debian python3-pil (matplotlib's own dependency)
 
@@ -109,8 +110,44 @@ def keep_full(a):
             shutil.copyfile(os.path.join(a.figdir, sub, n), dst)
 
 
+READINGS_FILES = ("readings.md", "readings.tsv", "readings.json", "readings-noise.md", "readings-noise.json",
+                  "inverse.md")
+
+
+def keep_readings(figdir, capsim, out):
+    """`make -C paper reference-readings`: the readings study alone (its tables, its noise floor, the inverse
+    reading and a small copy of its figure) as the reference's readings, with where they come from."""
+    for name in READINGS_FILES:
+        src = os.path.join(figdir, name)
+        if not os.path.exists(src):
+            cr.die("%s is missing: make -C paper readings first" % src)
+        shutil.copyfile(src, os.path.join(out, name))
+    small_png(os.path.join(figdir, "readings.png"), os.path.join(out, "readings.png"))
+    head = (git("rev-parse", "HEAD") or "unknown").strip()
+    dirty = git("status", "--porcelain", "--untracked-files=no")
+    version = subprocess.run([capsim, "--version"], capture_output=True, text=True).stdout.strip()
+    lines = ["# The readings study kept as the reference: where it comes from", "",
+             "- made: %s by `make -C paper reference-readings`" % datetime.datetime.now(
+                 datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
+             "- commit: %s%s" % (head, " with uncommitted changes" if dirty else ""),
+             "- binary: %s" % version,
+             "- READINGS: %s" % (os.environ.get("READINGS") or "(all)"),
+             "- READING_CAPSULES: %s" % (os.environ.get("READING_CAPSULES") or "(all of each reading)")]
+    lines += ["- %s: %s" % kv for kv in report.machine(capsim)]
+    with open(os.path.join(out, "readings-provenance.md"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+    print("kept the readings study in %s" % out)
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    if len(sys.argv) > 1 and sys.argv[1] == "--readings":
+        p.add_argument("--readings", action="store_true")
+        for k in ("--figdir", "--capsim", "--out"):
+            p.add_argument(k, required=True)
+        a = p.parse_args()
+        keep_readings(a.figdir, a.capsim, a.out)
+        return
     for k in ("--mode", "--figdir", "--preset", "--report", "--runs", "--preset-runs", "--capsim", "--out"):
         p.add_argument(k, required=True)
     a = p.parse_args()

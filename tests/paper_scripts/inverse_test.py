@@ -6,9 +6,10 @@ import inverse as inv
 
 
 def design(kb, rmax, status="converged"):
-    shell = {} if kb is None else {"kb": kb, "r_max": rmax}
+    par = {} if kb is None else {"kb": kb, "r_max": rmax}
     return {"runs": [{}, {}, {}], "sets": ["lattice.spacing=1.6e-6"],
-            "result": {"status": status, "shell": shell, "achieved": {"breaking_force_N": 1.4e-3}}}
+            "result": {"status": status, "parameters": par, "achieved": {"breaking_force_N": 1.4e-3},
+                       "relative_error": {"breaking_force_N": -0.04}}}
 
 
 class Inverse(unittest.TestCase):
