@@ -117,14 +117,14 @@ READINGS_FILES = ("readings.md", "readings.tsv", "readings.json", "readings-nois
 def keep_readings(figdir, capsim, out):
     """`make -C paper reference-readings`: the readings study alone (its tables, its noise floor, the inverse
     reading and a small copy of its figure) as the reference's readings, with where they come from."""
+    head = (git("rev-parse", "HEAD") or "unknown").strip()
+    dirty = git("status", "--porcelain", "--untracked-files=no")  # before the copies below change the tree
     for name in READINGS_FILES:
         src = os.path.join(figdir, name)
         if not os.path.exists(src):
             cr.die("%s is missing: make -C paper readings first" % src)
         shutil.copyfile(src, os.path.join(out, name))
     small_png(os.path.join(figdir, "readings.png"), os.path.join(out, "readings.png"))
-    head = (git("rev-parse", "HEAD") or "unknown").strip()
-    dirty = git("status", "--porcelain", "--untracked-files=no")
     version = subprocess.run([capsim, "--version"], capture_output=True, text=True).stdout.strip()
     lines = ["# The readings study kept as the reference: where it comes from", "",
              "- made: %s by `make -C paper reference-readings`" % datetime.datetime.now(
