@@ -46,6 +46,8 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 COLUMNS = ("name", "label", "sets", "capsules", "empty_from", "force", "rank", "runs_from", "block", "quote")
 RANKS = ("ranked", "calibrated", "fitted")
 TABLE = os.path.join(HERE, "..", "readings.tsv")
+# Claims whose value is a rupture displacement (fraction of H0); none when the run did not rupture.
+RUPTURE_CLAIMS = ("C1", "C3")
 CAPSULES = {"V": ["validation"], "B": ["grid-kb4.67-rmax1.03"], "E": ["empty-shell"],
             "G": [n for n in cr.GRID_RUNS if n != "grid-kb4.67-rmax1.03"]}
 
@@ -228,6 +230,8 @@ def evaluate_reading(r, runs, claims, tols, pv, noise=None):
                 n for n in need if n not in runs), "difference": "-"}
             continue
         row = cl.evaluate(cid, c, tols[cid], runs, pv)
+        if cid in RUPTURE_CLAIMS and row.get("value") is None:
+            row["end_point"] = float(np.max(runs[need[0]].disp_percent)) / 100.0
         if cid == "C16":
             row["points"] = cl.hertz_check(runs["validation"], cr.paper_value(pv, c["paper_value_ref"]),
                                            float(tols[cid]["tolerance"]))[0]
@@ -348,13 +352,21 @@ def verdict(row, tol, paper, noise, r):
     if row["result"] == "not run" or noise is None:
         return row["result"]
     cid = row["claim"]
-    for key in ("claims/%s/result" % cid, "claims/%s/value" % cid):
+    # Another reading's twins (a proxy floor) lend the size of their scatter, not their own verdict:
+    # that the literal twins disagree on the literal result says nothing of another reading's result.
+    own = floor_reading(r, noise) == r["name"]
+    keys = ["claims/%s/result" % cid] if own else []
+    for key in keys + ["claims/%s/value" % cid]:
         fl = floor_of(noise, r, key)
         if fl is not None and "unresolved" in fl:
             return "unresolved"
     fl = floor_of(noise, r, "claims/%s/value" % cid)
     v = row.get("value")
     if fl is not None and isinstance(v, float) and any(abs(v - e) <= fl["floor"] for e in edges(row, tol, paper)):
+        return "unresolved"
+    # No rupture by the end point: a twin could rupture as early as the end point less the floor.
+    end = row.get("end_point")
+    if fl is not None and v is None and end is not None and any(e >= end - fl["floor"] for e in edges(row, tol, paper)):
         return "unresolved"
     if cid == "C16":
         for d, f, lo, hi in row.get("points", []):

@@ -111,6 +111,28 @@ class Verdict(unittest.TestCase):
         self.assertEqual(rd.floor_reading(both, n), "c0-1100-plate-1")
         self.assertIsNone(rd.floor_reading(plate, None))
 
+    def test_a_proxy_floor_lends_its_scatter_not_its_verdict(self):
+        # The literal twins disagree on the literal C1 result; a reading that takes their floor is judged
+        # by its own value against the floor (0.22 of H0) of the band's edges [0.40, 0.50].
+        n = {"floors": {"literal/claims/C1/result": {"unresolved": ["FAIL", "pass"]},
+                        "literal/claims/C1/value": {"floor": 0.22}}}
+        lit = {"name": "literal", "block": 0, "sets": []}
+        other = {"name": "shell-n1", "block": 1, "sets": ["shell.spring_constant=14"]}
+        ABS5 = {"kind": "abs", "tolerance": "0.05"}
+        self.assertEqual(rd.verdict(row("C1", 0.10, "FAIL"), ABS5, 0.45, n, lit), "unresolved")
+        self.assertEqual(rd.verdict(row("C1", 0.10, "FAIL"), ABS5, 0.45, n, other), "FAIL")
+        self.assertEqual(rd.verdict(row("C1", 0.30, "FAIL"), ABS5, 0.45, n, other), "unresolved")
+
+    def test_no_rupture_by_the_end_point_is_judged_from_the_end_point(self):
+        n = {"floors": {"literal/claims/C1/value": {"floor": 0.22}}}
+        other = {"name": "shell-n1", "block": 1, "sets": ["shell.spring_constant=14"]}
+        ABS5 = {"kind": "abs", "tolerance": "0.05"}
+        none = dict(row("C1", None, "FAIL"), end_point=0.75)
+        # 0.75 - 0.22 = 0.53 lies beyond the upper edge 0.50: no twin could rupture inside the band
+        self.assertEqual(rd.verdict(none, ABS5, 0.45, n, other), "FAIL")
+        n["floors"]["literal/claims/C1/value"] = {"floor": 0.30}
+        self.assertEqual(rd.verdict(none, ABS5, 0.45, n, other), "unresolved")
+
     def test_an_unresolved_value_leaves_the_error_floor_unmeasured(self):
         r = {"name": "a", "block": 1, "sets": []}
         n = {"floors": {"a/claims/%s/value" % c: {"floor": 0.01 * PAPER[c]} for c in PAPER}}
