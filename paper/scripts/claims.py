@@ -15,6 +15,7 @@ A failed claim is a result, not an error: the exit status is 0 either way.
 """
 import math
 import sys
+from typing import NamedTuple, Optional
 
 import numpy as np
 
@@ -168,7 +169,8 @@ def c_hertz(runs, E, tol):
     text = "; ".join("%s at %.0f %% (band %s-%s)" % (cr.mN(f), 100 * d, cr.mN(lo), cr.mN(hi))
                      for d, f, lo, hi in points)
     d, f, _, hi = points[-1]
-    return text, f / (hi / (1 + tol)), ok, "E = %.3g MPa, R = %.3g um" % (E / 1e6, 1e6 * HERTZ_RADIUS)
+    return text, f / (hi / (1 + tol)), ok, "E = %.3g MPa, R = %.3g um" % (E / 1e6, 1e6 * HERTZ_RADIUS), \
+        {"points": points}
 
 
 def c_regions(runs):
@@ -231,35 +233,43 @@ def c_convention(runs):
             % (1e6 * r.H0)), None, True, "by construction"
 
 
+class Context(NamedTuple):
+    """What a claim's check may read besides the runs: the paper's value of it (paper_values.tsv; None for
+    a claim without one) and its tolerance (claim_tolerances.tsv's cell, as written)."""
+    paper: Optional[float]
+    tolerance: str
+
+
+def runs_only(check):
+    """A check that reads the runs alone, called as every check is: check(runs, context)."""
+    return lambda R, _ctx: check(R)
+
+
+# Every check: (runs, Context) -> (text, metric, extra verdict, note[, fields its row adds]).
 FUNCS = {
-    "C1": lambda R: c_rupture_disp(R, K(KB47, 1.03)),
-    "C2": lambda R: c_breaking_load(R, K(KB47, 1.03)),
-    "C3": lambda R: c_rupture_disp(R, K(KB47, 1.2)),
-    "C4": lambda R: c_breaking_load(R, K(KB47, 1.2)),
-    "C5": lambda R: c_order(R, "rupture"),
-    "C6": lambda R: c_order(R, "load"),
-    "C7": c_spread,
-    "C8": lambda R: c_cracks(R, 14.0),
-    "C9": lambda R: c_cracks(R, 1.56),
-    "C10": c_exponent,
-    "C11": c_regions,
-    "C12": c_empty,
-    "C13": c_pressure_rises,
-    "C14": c_pressure_falls,
-    "C15": c_convention,
-    "C16": None,  # needs the paper's E and the band's width: evaluate() calls c_hertz
+    "C1": runs_only(lambda R: c_rupture_disp(R, K(KB47, 1.03))),
+    "C2": runs_only(lambda R: c_breaking_load(R, K(KB47, 1.03))),
+    "C3": runs_only(lambda R: c_rupture_disp(R, K(KB47, 1.2))),
+    "C4": runs_only(lambda R: c_breaking_load(R, K(KB47, 1.2))),
+    "C5": runs_only(lambda R: c_order(R, "rupture")),
+    "C6": runs_only(lambda R: c_order(R, "load")),
+    "C7": runs_only(c_spread),
+    "C8": runs_only(lambda R: c_cracks(R, 14.0)),
+    "C9": runs_only(lambda R: c_cracks(R, 1.56)),
+    "C10": runs_only(c_exponent),
+    "C11": runs_only(c_regions),
+    "C12": runs_only(c_empty),
+    "C13": runs_only(c_pressure_rises),
+    "C14": runs_only(c_pressure_falls),
+    "C15": runs_only(c_convention),
+    "C16": lambda R, ctx: c_hertz(R, ctx.paper, float(ctx.tolerance)),
 }
 
 
 def evaluate(cid, claim, tol, runs, pv):
     kind, t = tol["kind"], tol["tolerance"]
-    if cid == "C16":
-        text, metric, extra, note = c_hertz(runs, cr.paper_value(pv, claim["paper_value_ref"]), float(t))
-    else:
-        text, metric, extra, note = FUNCS[cid](runs)
-    paper = None
-    if claim["paper_value_ref"]:
-        paper = cr.paper_value(pv, claim["paper_value_ref"])
+    paper = cr.paper_value(pv, claim["paper_value_ref"]) if claim["paper_value_ref"] else None
+    text, metric, extra, note, *fields = FUNCS[cid](runs, Context(paper, t))
     diff = "-"
     if kind == "abs":
         ok = metric is not None and abs(metric - paper) <= float(t)
@@ -309,7 +319,7 @@ def evaluate(cid, claim, tol, runs, pv):
         "paper": claim["paper_value"], "capsim": text, "difference": diff,
         "tolerance": tol_txt, "tolerance_reason": tol["reason"],
         "result": "pass" if ok else "FAIL", "deviations": NEEDS[cid][1], "note": note,
-        "value": metric_value(metric),
+        "value": metric_value(metric), **(fields[0] if fields else {}),
     }
 
 

@@ -183,7 +183,7 @@ def exponent_reason(results):
             continue
         if res.get("recorded"):
             continue
-        k = cl.FUNCS["C10"](res["runs"])[1]
+        k = res["rows"]["C10"].get("value")
         if k is not None:
             (slow if plate_is_literal(res["reading"]) else fast).append(k)
     if not slow:
@@ -232,9 +232,6 @@ def evaluate_reading(r, runs, claims, tols, pv, noise=None):
         row = cl.evaluate(cid, c, tols[cid], runs, pv)
         if cid in RUPTURE_CLAIMS and row.get("value") is None:
             row["end_point"] = float(np.max(runs[need[0]].disp_percent)) / 100.0
-        if cid == "C16":
-            row["points"] = cl.hertz_check(runs["validation"], cr.paper_value(pv, c["paper_value_ref"]),
-                                           float(tols[cid]["tolerance"]))[0]
         paper = cr.paper_value(pv, c["paper_value_ref"]) if c["paper_value_ref"] else None
         row["result_alone"] = row["result"]
         row["result"] = verdict(row, tols[cid], paper, noise, r)
@@ -446,7 +443,7 @@ def main():
         runs = reading_runs(a.runs, r)
         rows = evaluate_reading(r, runs, claims, tols, pv, noise)
         for cid in ("C1", "C2", "C3", "C4"):
-            rows[cid]["metric"] = cl.FUNCS[cid](runs)[1] if rows[cid]["result"] != "not run" else None
+            rows[cid]["metric"] = rows[cid].get("value")
         steps, cpu = cost(runs, r)
         npass = sum(v["result"] == "pass" for v in rows.values())
         results.append({"reading": r, "runs": runs, "rows": rows, "passed": npass, "paper": paper,
@@ -476,8 +473,7 @@ def force_gap_lines(results, a, tols):
         return []
 
     def elastic(res):
-        pts = cl.hertz_check(res["runs"]["validation"], E, tol)[0]
-        d, f, _, hi = pts[-1]
+        d, f, _, hi = res["rows"]["C16"]["points"][-1]
         return f, f / (hi / (1 + tol))
 
     def load(res):
@@ -602,7 +598,7 @@ def hertz_lines(results, a, tols):
         run = res["runs"].get("validation")
         if run is None:
             continue
-        points, ok = cl.hertz_check(run, E, tol)
+        points = res["rows"]["C16"]["points"]
         empty = res["runs"].get("empty-shell")
         ratio = "-"
         if empty is not None:
@@ -635,7 +631,7 @@ def kb_hertz_lines(results, E, tol):
     if lit is None or row is None:
         return []
     run = lit["runs"]["validation"]
-    d, f, _, hi = cl.hertz_check(run, E, tol)[0][-1]
+    d, f, _, hi = lit["rows"]["C16"]["points"][-1]
     kb = run.kb * (hi / (1 + tol)) / f
     used = [x.split("=", 1)[1] for x in row["sets"] if x.startswith("shell.spring_constant=")]
     return ["`kb-hertz` (calibrated): kb = %.3g N/m x Hertz(%.0f %%, nu = 0.5) / F_literal(%.0f %%) = %.3g x %s / %s "

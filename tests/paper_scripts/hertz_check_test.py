@@ -1,11 +1,17 @@
 """C16's Hertz reference (paper/scripts/claims.py hertz_force, hertz_check): the closed form worked by hand
 for the paper's capsule, its scaling, and the band check on made-up force curves."""
 import math
+import os
 import unittest
 
 import numpy as np
 
+import capsim_runs as cr
 import claims as cl
+
+REF = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "reference_data")
+# The band's width as the paper stage judges C16 at the paper's resolution.
+TOL = float(cr.tolerances(REF, "full")["C16"]["tolerance"])
 
 
 class FakeRun:
@@ -30,11 +36,11 @@ class Hertz(unittest.TestCase):
     def test_band(self):
         E = 4.85e6
         mid = lambda d: cl.hertz_force(E, 0.4, cl.HERTZ_RADIUS, d * FakeRun.H0)
-        points, ok = cl.hertz_check(FakeRun(mid), E, 0.25)
+        points, ok = cl.hertz_check(FakeRun(mid), E, TOL)
         self.assertTrue(ok)
         self.assertEqual([p[0] for p in points], [0.05, 0.10])
         low = lambda d: 0.3 * mid(d)  # capsim's shortfall of about 3 x
-        self.assertFalse(cl.hertz_check(FakeRun(low), E, 0.25)[1])
+        self.assertFalse(cl.hertz_check(FakeRun(low), E, TOL)[1])
         self.assertTrue(math.isclose(points[1][1], mid(0.10), rel_tol=0.01))
 
 
