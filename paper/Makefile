@@ -298,7 +298,7 @@ noise-floor: $(VALUES)
 # At the paper's resolution the floor comes from the readings' twins (scripts/stage_noise.py), not from
 # two more stages: `make reference` keeps it beside the values.
 reference: $(VALUES) $(REPORT).md $(if $(filter full,$(MODE)),$(FIGDIR)/readings-noise.json)
-	$(PY) $(SCRIPTS)/keep_reference.py --mode $(MODE) --figdir $(FIGDIR) --preset $(PRESET) \
+	$(PY) $(SCRIPTS)/keep_reference.py stage --mode $(MODE) --figdir $(FIGDIR) --preset $(PRESET) \
 	  --report $(REPORT).md --runs $(RUNDIR) --preset-runs $(PRESETRUNS) --capsim $(CAPSIM) --out $(REFOUT)
 ifeq ($(MODE),full)
 	$(PY) $(SCRIPTS)/stage_noise.py --readings-noise $(FIGDIR)/readings-noise.json --values $(REF_VALUES) \
@@ -310,7 +310,7 @@ endif
 # inverse reading), with the commit and binary that made it.
 .PHONY: reference-readings
 reference-readings: $(FIGDIR)/readings.md $(FIGDIR)/inverse.md
-	$(PY) $(SCRIPTS)/keep_reference.py --readings --figdir $(FIGDIR) --capsim $(CAPSIM) --out $(REFOUT)
+	$(PY) $(SCRIPTS)/keep_reference.py readings --figdir $(FIGDIR) --capsim $(CAPSIM) --out $(REFOUT)
 
 # ------------------------------------------------------------ readings
 # Which reading of the paper's gaps reproduces it (paper/readings.tsv,

@@ -10,8 +10,9 @@ so they resolve in the repository), the tables as Markdown and TSV, and each run
 observables.csv (reference/full/observables/{literal,PRESET}/RUN.csv, a few tens of kB each)
 so that a reviewer can plot the curves without running anything.
 
-usage: keep_reference.py --mode M --figdir D --preset P --report REPORT.md --runs R
-                         --preset-runs PR --capsim CAPSIM --out reference
+usage: keep_reference.py stage --mode M --figdir D --preset P --report REPORT.md --runs R
+                               --preset-runs PR --capsim CAPSIM --out reference
+       keep_reference.py readings --figdir D --capsim CAPSIM --out reference
 """
 import argparse
 import datetime
@@ -141,16 +142,17 @@ def keep_readings(figdir, capsim, out):
 
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    if len(sys.argv) > 1 and sys.argv[1] == "--readings":
-        p.add_argument("--readings", action="store_true")
-        for k in ("--figdir", "--capsim", "--out"):
-            p.add_argument(k, required=True)
-        a = p.parse_args()
+    sub = p.add_subparsers(dest="what", required=True)
+    stage = sub.add_parser("stage", help="the paper stage of one mode (make -C paper reference)")
+    for k in ("--mode", "--figdir", "--preset", "--report", "--runs", "--preset-runs", "--capsim", "--out"):
+        stage.add_argument(k, required=True)
+    study = sub.add_parser("readings", help="the readings study alone (make -C paper reference-readings)")
+    for k in ("--figdir", "--capsim", "--out"):
+        study.add_argument(k, required=True)
+    a = p.parse_args()
+    if a.what == "readings":
         keep_readings(a.figdir, a.capsim, a.out)
         return
-    for k in ("--mode", "--figdir", "--preset", "--report", "--runs", "--preset-runs", "--capsim", "--out"):
-        p.add_argument(k, required=True)
-    a = p.parse_args()
     d = os.path.join(a.out, a.mode)
     os.makedirs(d, exist_ok=True)
     shutil.copyfile(os.path.join(a.figdir, "values.json"), os.path.join(d, "values.json"))

@@ -306,7 +306,9 @@ def readings_section(a):
     return L
 
 
-ANSWER_SECTIONS = ("## Claim groups: which readings pass", "## The force gap")
+# The readings study's sections REPORT.md opens with, and the heading each takes there.
+ANSWER_SECTIONS = (("## Claim groups: which readings pass", "## The answer: which readings pass each claim group"),
+                   ("## The force gap", "## The force gap"))
 
 
 def answer_section(a):
@@ -318,13 +320,12 @@ def answer_section(a):
         return []
     lines = read_md(table)
     out = []
-    for heading in ANSWER_SECTIONS:
+    for heading, shown in ANSWER_SECTIONS:
         if heading not in lines:
             continue
         start = lines.index(heading) + 1
         end = next((k for k in range(start, len(lines)) if lines[k].startswith("## ")), len(lines))
-        out += [heading.replace("## ", "## The answer: " if heading == ANSWER_SECTIONS[0] else "## ")] + \
-            lines[start:end]
+        out += [shown] + lines[start:end]
     if out:
         out += ["Every claim under every reading: \"Which reading reproduces the paper\" below (`paper/%s/readings.md`)."
                 % a.figdir, ""]
