@@ -455,10 +455,58 @@ def main():
     order, common, margin = rank(results, groups, noise)
     best = order[0]
     write_tables(results, best, claims, a, ranking_lines(order, results, common, margin) + group_lines(
-        results, groups, margin, order) + force_gap_lines(results, a, tols) + hertz_lines(results, a, tols) + block2_lines(results, noise))
+        results, groups, margin, order) + force_gap_lines(results, a, tols) + hertz_lines(results, a, tols) + block2_lines(results, noise) +
+        block2_result_lines(results, noise, paper["C4"]))
     figure([res for res in results if not res.get("recorded")], a.out)
     print("wrote %s.{md,tsv,json,png}: best reading %s (%d claims pass, C1-C4 error %.2f)"
           % (a.out, best["reading"]["name"], best["passed"], best["error"]))
+
+
+def validation_load(res):
+    """(the validation capsule's breaking load N, or its peak force when it did not rupture; which)."""
+    run = res["runs"]["validation"]
+    got = cl.breaking_load(run)[0]
+    return (got, "breaking load") if got is not None else (run.s("peak_force_N"), "peak, no rupture")
+
+
+BLOCK2_JOIN = "+"  # a block-2 reading is named BEST+SHELL (paper/readings.tsv)
+
+
+def block2_result_lines(results, noise, paper_load):
+    """Block 2's answer: each shell reading's validation load with the literal fluid and drive (block 1)
+    and with the best fluid reading (block 2), the factor the fluid adds, and the load against the
+    paper's, beside the best reading's C4 floor."""
+    fresh = {res["reading"]["name"]: res for res in results
+             if not res.get("recorded") and "validation" in res["runs"]}
+    pairs = [(name.split(BLOCK2_JOIN, 1), res) for name, res in fresh.items() if res["reading"]["block"] == 2]
+    if not pairs:
+        return []
+    fl = floor_of(noise, pairs[0][1]["reading"], "claims/C4/value")
+    floor = None if fl is None or fl.get("floor") is None else fl["floor"]
+    rows, top = [], None
+    for (best, shell), res in [(("literal", "c0-1100-plate-1"), None)] + pairs:
+        one = fresh.get(shell if res is not None else "literal")
+        two = res if res is not None else fresh.get("c0-1100-plate-1")
+        if one is None or two is None:
+            continue
+        (l1, k1), (l2, k2) = validation_load(one), validation_load(two)
+        label = "(no shell change: `literal` and `c0-1100-plate-1`)" if res is None else "`%s`" % shell
+        rows.append([label, "%s (%s)" % (cr.mN(l1), k1), "%s (%s)" % (cr.mN(l2), k2), "%.2f" % (l2 / l1),
+                     "%+.3g mN" % (1e3 * (l2 - l1)), "%.2f" % (l2 / paper_load), two["rows"]["C4"]["result"]])
+        if res is not None and (top is None or l2 > top[1]):
+            top = (two["reading"]["name"], l2)
+    lines = ["## Block 2: the best fluid reading with each shell reading", "",
+             "Each block-2 reading is `c0-1100-plate-1` (c0 = 1100 m/s, plate 1 m/s) with one block-1 shell "
+             "reading (paper/PREREGISTRATION.md, \"Block 2\"). The validation capsule's load with the literal "
+             "fluid and drive (the shell reading of block 1) and with the best fluid reading (block 2), the factor "
+             "the fluid reading adds, and the load over the paper's %s. C4 floor of the best reading: %s." % (
+                 cr.mN(paper_load), "not measured" if floor is None else cr.mN(floor)), ""]
+    lines += tb.markdown_table(["shell reading", "literal fluid (block 1)", "best fluid (block 2)", "factor",
+                                "change", "/ paper", "C4 (block 2)"], rows) + [""]
+    if top is not None:
+        lines += ["The largest block-2 load is %s under `%s`, %.2f x the paper's." % (
+            cr.mN(top[1]), top[0], top[1] / paper_load), ""]
+    return lines
 
 
 def force_gap_lines(results, a, tols):
@@ -476,11 +524,7 @@ def force_gap_lines(results, a, tols):
         d, f, _, hi = res["rows"]["C16"]["points"][-1]
         return f, f / (hi / (1 + tol))
 
-    def load(res):
-        run = res["runs"]["validation"]
-        got = cl.breaking_load(run)[0]
-        return (got, "breaking load") if got is not None else (run.s("peak_force_N"), "peak, no rupture")
-
+    load = validation_load
     f_lit, _ = elastic(lit)
     l_lit, _ = load(lit)
     rows, best = [], None
