@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <string>
 
@@ -12,8 +13,14 @@ using namespace capsim;
 
 namespace {
 
+// Each test writes into a folder of its own: ctest runs these tests in parallel processes, and a file
+// shared by all of them could be rewritten by one test while another reads it.
 std::string write_scene(const std::string& name, const std::string& text) {
-  const std::string path = testing::TempDir() + name;
+  const std::filesystem::path dir =
+      std::filesystem::path(testing::TempDir()) /
+      (std::string("config_errors_") + testing::UnitTest::GetInstance()->current_test_info()->name());
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / name).string();
   std::ofstream(path) << text;
   return path;
 }
