@@ -21,21 +21,13 @@ import random
 import re
 import shutil
 import subprocess
-import sys
 import tempfile
 
 import h5py
 import numpy as np
 
-SCENE = ["--defaults", "--set", "lattice.spacing=2e-6", "--set", "plates.speed=2", "--set", "shell.break_ratio=1.03",
-         "--set", "run.max_steps=240", "--set", "output.frame_interval=2e-8",
-         "--set", "output.observable_interval=5e-9", "--threads", "2", "--quiet"]
-SYSCALLS = ["pwrite64", "write", "fsync", "rename"]
-ELEMENTS = ["position", "velocity", "density", "active", "intact_bonds"]
+from fault_runs import ELEMENTS, SCENE, SYSCALLS, checkpoint_step, compare, fail
 
-
-def fail(msg):
-    sys.exit("FAIL: " + msg)
 
 
 def count_calls(capsim, out):
@@ -67,13 +59,6 @@ def moments(counts, total):
     return chosen
 
 
-def checkpoint_step(ckpt):
-    if not os.path.exists(ckpt):
-        return None
-    with h5py.File(ckpt, "r") as f:
-        return int(f.attrs["step"])
-
-
 def open_run_file(path):
     try:
         return h5py.File(path, "r")
@@ -99,27 +84,6 @@ def check_readable(out, step):
                 fail("%s of run.h5 does not read back after the kill: %s" % (g, e))
             if have == 0:
                 fail("%s: no row up to checkpoint step %d after the kill" % (g, step))
-
-
-def same_bits(a, b, what):
-    a, b = np.ascontiguousarray(a), np.ascontiguousarray(b)
-    if a.shape != b.shape or a.tobytes() != b.tobytes():
-        fail("%s differs from the uninterrupted run (shapes %s, %s)" % (what, a.shape, b.shape))
-
-
-def compare(ref, out, label):
-    with h5py.File(os.path.join(ref, "run.h5"), "r") as fa, h5py.File(os.path.join(out, "run.h5"), "r") as fb:
-        for e in ELEMENTS:
-            el = "/particles/capsule/%s/value" % e
-            same_bits(fa[el][:], fb[el][:], "%s: every frame of %s" % (label, e))
-        for name in ["bond_break_step", "bond_break_time"]:
-            same_bits(fa["/connectivity/" + name][:], fb["/connectivity/" + name][:], label + ": " + name)
-        for name in fa["/observables"]:
-            same_bits(fa["/observables/%s/value" % name][:], fb["/observables/%s/value" % name][:],
-                      label + ": observable " + name)
-    with open(os.path.join(ref, "observables.csv")) as a, open(os.path.join(out, "observables.csv")) as b:
-        if a.read() != b.read():
-            fail(label + ": observables.csv differs from the uninterrupted run")
 
 
 def kill_at(capsim, call, n, out):

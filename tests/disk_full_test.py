@@ -34,22 +34,12 @@ import os
 import re
 import shutil
 import subprocess
-import sys
 import tempfile
 
 import h5py
-import numpy as np
+from fault_runs import SCENE, SYSCALLS, checkpoint_step, compare, fail
 
-SCENE = ["--defaults", "--set", "lattice.spacing=2e-6", "--set", "plates.speed=2", "--set", "shell.break_ratio=1.03",
-         "--set", "run.max_steps=240", "--set", "output.frame_interval=2e-8",
-         "--set", "output.observable_interval=5e-9", "--threads", "2", "--quiet"]
-SYSCALLS = ["pwrite64", "write", "fsync", "rename"]
-ELEMENTS = ["position", "velocity", "density", "active", "intact_bonds"]
 TEMPORARY = re.compile(r"\.(tmp|final|restart)$")
-
-
-def fail(msg):
-    sys.exit("FAIL: " + msg)
 
 
 def count_calls(argv, out_file, cwd=None):
@@ -105,37 +95,6 @@ def run_status(out):
         with open(summary) as f:
             status = json.load(f)["status"]
     return status
-
-
-def checkpoint_step(ckpt):
-    if not os.path.exists(ckpt):
-        return None
-    try:
-        with h5py.File(ckpt, "r") as f:
-            return int(f.attrs["step"])
-    except (OSError, KeyError) as e:
-        fail("%s does not read back after the fault: %s" % (ckpt, e))
-
-
-def same_bits(a, b, what):
-    a, b = np.ascontiguousarray(a), np.ascontiguousarray(b)
-    if a.shape != b.shape or a.tobytes() != b.tobytes():
-        fail("%s differs from the uninterrupted run (shapes %s, %s)" % (what, a.shape, b.shape))
-
-
-def compare(ref, out, label):
-    with h5py.File(os.path.join(ref, "run.h5"), "r") as fa, h5py.File(os.path.join(out, "run.h5"), "r") as fb:
-        for e in ELEMENTS:
-            el = "/particles/capsule/%s/value" % e
-            same_bits(fa[el][:], fb[el][:], "%s: every frame of %s" % (label, e))
-        for name in ["bond_break_step", "bond_break_time"]:
-            same_bits(fa["/connectivity/" + name][:], fb["/connectivity/" + name][:], label + ": " + name)
-        for name in fa["/observables"]:
-            same_bits(fa["/observables/%s/value" % name][:], fb["/observables/%s/value" % name][:],
-                      label + ": observable " + name)
-    with open(os.path.join(ref, "observables.csv")) as a, open(os.path.join(out, "observables.csv")) as b:
-        if a.read() != b.read():
-            fail(label + ": observables.csv differs from the uninterrupted run")
 
 
 def restart_and_compare(capsim, ref, out, label, tally):
