@@ -308,7 +308,9 @@ def readings_section(a):
 
 # The readings study's sections REPORT.md opens with, and the heading each takes there.
 ANSWER_SECTIONS = (("## Claim groups: which readings pass", "## The answer: which readings pass each claim group"),
-                   ("## The force gap", "## The force gap"))
+                   ("## The force gap", "## The force gap"),
+                   ("## Block 2: the best fluid reading with each shell reading",
+                    "## The force gap with the best fluid reading (block 2)"))
 
 
 def answer_section(a):
