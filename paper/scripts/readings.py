@@ -140,9 +140,10 @@ def pressure_reason(results, cid, paper_force):
     return (" Why: at its breaking load under `%s` the core's mean pressure is %.3g MPa and F / p, the contact "
             "area that pressure acts on, is %.3g um^2; the paper's %.3g mN over that area needs %.3g MPa, %.1f x "
             "that. The highest core pressure at a breaking load under any reading is %.3g MPa (`%s`): the shell "
-            "(kb, r_max) gives way at a core pressure the paper's force would have to exceed several times, "
-            "whatever the fluid's reading." % (who, p / 1e6, area * 1e12, 1e3 * paper_force,
-                                               paper_force / area / 1e6, paper_force / area / p, pmax / 1e6, pwho))
+            "(kb, r_max) of every reading gives way below the %.3g MPa the paper's force needs over that area "
+            "(%.1f x the highest)." % (who, p / 1e6, area * 1e12, 1e3 * paper_force, paper_force / area / 1e6,
+                                       paper_force / area / p, pmax / 1e6, pwho, paper_force / area / 1e6,
+                                       paper_force / area / pmax))
 
 
 def early_break_reason(results, paper_force):
@@ -478,7 +479,8 @@ def block2_result_lines(results, noise, paper_load):
     paper's, beside the best reading's C4 floor."""
     fresh = {res["reading"]["name"]: res for res in results
              if not res.get("recorded") and "validation" in res["runs"]}
-    pairs = [(name.split(BLOCK2_JOIN, 1), res) for name, res in fresh.items() if res["reading"]["block"] == 2]
+    pairs = [(name.split(BLOCK2_JOIN, 1), res) for name, res in fresh.items()
+             if res["reading"]["block"] == 2 and BLOCK2_JOIN in name]
     if not pairs:
         return []
     fl = floor_of(noise, pairs[0][1]["reading"], "claims/C4/value")
@@ -527,21 +529,23 @@ def force_gap_lines(results, a, tols):
     load = validation_load
     f_lit, _ = elastic(lit)
     l_lit, _ = load(lit)
-    rows, best = [], None
+    rows, best = [], {}
     for res in fresh:
         f, ratio = elastic(res)
         value, kind = load(res)
         rows.append([res["reading"]["name"], res["reading"]["rank"], cr.mN(f), "%.2f" % ratio, "%.2f" % (f / f_lit),
                      "%s (%s)" % (cr.mN(value), kind), "%.2f" % (value / 1.46e-3), "%.2f" % (value / l_lit)])
-        if res["reading"]["rank"] == "ranked" and (best is None or value > best[1]):
-            best = (res["reading"]["name"], value)
+        if res["reading"]["rank"] == "ranked" and value > best.get(kind, ("", 0.0))[1]:
+            best[kind] = (res["reading"]["name"], value)
+    top = ["the largest %s of a ranked reading is %s under `%s` (%.2f x the paper's)" % (
+        kind, cr.mN(best[kind][1]), best[kind][0], best[kind][1] / 1.46e-3)
+        for kind in ("breaking load", "peak, no rupture") if kind in best]
     lines = ["## The force gap", "",
              "Per reading run by this study: the validation capsule's force at 10 %% of H0 against Hertz between "
              "two plates with the paper's E = %.3g MPa (nu = 0.5), and its breaking load against the paper's "
              "1.46 mN, each also over the literal reading's. The literal capsule carries %s at 10 %% (%.2f x "
-             "Hertz) and %s at its breaking point; the largest load of a ranked reading is %s under `%s` "
-             "(%.2f x the paper's)." % (E / 1e6, cr.mN(f_lit), elastic(lit)[1], cr.mN(l_lit), cr.mN(best[1]),
-                                        best[0], best[1] / 1.46e-3), ""]
+             "Hertz) and %s at its breaking point; %s." % (E / 1e6, cr.mN(f_lit), elastic(lit)[1], cr.mN(l_lit),
+                                                         "; ".join(top).replace("peak, no rupture", "peak of a capsule that did not rupture")), ""]
     return lines + tb.markdown_table(["reading", "rank", "F at 10 %", "/ Hertz", "/ literal", "validation load",
                                       "/ 1.46 mN", "/ literal"], rows) + [""]
 
