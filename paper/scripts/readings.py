@@ -403,28 +403,47 @@ def cost(runs, r):
     return int(steps), wall
 
 
+BLOCK_TITLES = {0: "block 0:\nfluid, drive", 1: "block 1:\nshell, force", 2: "block 2:\nbest fluid + shell"}
+# Colours of the readings (matplotlib's tab20 without its greys, which the literal reading has).
+PALETTE = ["#1f77b4", "#aec7e8", "#ff7f0e", "#ffbb78", "#2ca02c", "#98df8a", "#d62728", "#ff9896", "#9467bd",
+           "#c5b0d5", "#8c564b", "#c49c94", "#e377c2", "#f7b6d2", "#bcbd22", "#dbdb8d", "#17becf", "#9edae5"]
+
+
 def figure(results, out):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2), sharey=True)
-    panels = [("grid-kb4.67-rmax1.03", "kb 4.67 N/m, r_max 1.03 r0", (45.0, 0.54)),
-              ("validation", "kb 4.67 N/m, r_max 1.2 r0 (validation)", (54.0, 1.46))]
-    for ax, (name, title, (d, f)) in zip(axes, panels):
-        for res in results:
-            run = res["runs"].get(name)
-            if run is None:
-                continue
-            ax.plot(run.disp_percent, 1e3 * run.force_N, lw=1, label=res["reading"]["name"])
-        ax.plot([d], [f], "k*", ms=12, label="paper: broke at %g %%, %g mN" % (d, f))
+    """Force curves of the r_max = 1.03 and validation capsules, one row per pre-registration block (the
+    literal reading in grey in every row), against the paper's two stated breaking points."""
+    import plot_style as ps
+    plt = ps.mpl()
+    blocks = sorted({res["reading"]["block"] for res in results})
+    fig = ps.figure(plt, 5.5 * len(blocks) + 1.0)
+    axes = fig.subplots(len(blocks), 2, sharey=True, sharex=True, squeeze=False)
+    panels = [("grid-kb4.67-rmax1.03", "%s = 1.03 $r_0$" % ps.RMAX, (45.0, 0.54)),
+              ("validation", "%s = 1.2 $r_0$ (validation)" % ps.RMAX, (54.0, 1.46))]
+    fig.suptitle("The readings' force curves, %s = 4.67 N/m" % ps.KB)
+    literal = next((res for res in results if res["reading"]["name"] == "literal"), None)
+    for row, block in zip(axes, blocks):
+        members = [res for res in results if res["reading"]["block"] == block and res is not literal]
+        for ax, (name, _, (d, f)) in zip(row, panels):
+            if literal is not None and name in literal["runs"]:
+                run = literal["runs"][name]
+                ax.plot(run.disp_percent, 1e3 * run.force_N, lw=1.2, color="0.6", label="literal")
+            for k, res in enumerate(members):
+                run = res["runs"].get(name)
+                r = res["reading"]
+                if run is not None:
+                    ax.plot(run.disp_percent, 1e3 * run.force_N, lw=0.8, color=PALETTE[k % len(PALETTE)],
+                            label=r["name"].split(BLOCK2_JOIN)[-1] + ("" if r["rank"] == "ranked" else " (%s)" % r["rank"]))
+            ax.plot([d], [f], "k*", ms=8, label="the paper's breaking point")
+            ax.set_yscale("log")
+            ax.set_ylim(1e-4, 5.0)
+            ax.grid(alpha=0.3)
+        row[0].set_ylabel("%s\n%s" % (BLOCK_TITLES.get(block, "block %d" % block), ps.label("plate force", "mN")))
+        row[1].legend(loc="center left", bbox_to_anchor=(1.02, 0.5), fontsize=ps.MIN_FONT_PT, frameon=False)
+    for ax, (_, title, _) in zip(axes[0], panels):
         ax.set_title(title)
-        ax.set_xlabel("displacement (% of H0)")
-        ax.set_yscale("log")
-        ax.grid(alpha=0.3)
-    axes[0].set_ylabel("plate force (mN)")
-    axes[1].legend(fontsize=7, ncol=2)
-    fig.tight_layout()
-    cr.save(fig, out)
+    for ax in axes[-1]:
+        ax.set_xlabel(ps.DISPLACEMENT)
+    cr.save(ps.freeze(fig), out)
 
 
 def main():
