@@ -13,7 +13,7 @@
 #                                          from reference/readings-block0.tsv as recorded); at the
 #                                          paper's resolution it makes readings-noise and inverse too
 #   make -C paper readings-noise           the readings' noise floor: 16 runs of V and B (D66)
-#   make -C paper inverse                  kb and r_max fitted to C1-C4 by capsim design (20 runs, dL 1.6 um)
+#   make -C paper inverse                  kb and r_max fitted to C1-C4 by capsim design (8 runs a capsule, the stage's lattice)
 #   make -C paper preset                   fig4, fig7, fig8, table2, release and the claims under the
 #                                          best reading, PRESET (scenes/$(PRESET)/; part of `all`)
 #   make -C paper compare                  this stage's tables and claims against paper/reference/ within
@@ -375,16 +375,21 @@ $(FIGDIR)/readings-noise.json: $(call base_summ) $(SCRIPTS)/readings_noise.py $(
 	  --threads-twin threads2 --out $@
 
 # ------------------------------------------------------------ inverse reading
-# kb and r_max free (scripts/inverse.py): `capsim design` on each kb 4.67 capsule of the best reading,
-# the search at dL = 1.6 um (eight full-resolution runs a capsule would be about 1.5 CPU hours); bounds wide enough for forces 4-40 x the literal ones.
-INVERSE_SETS := --set lattice.spacing=1.6e-6 --set run.end_displacement=0.75
+# kb and r_max free (scripts/inverse.py): `capsim design` on each kb 4.67 capsule of the best reading, at
+# the stage's own lattice (the paper's; dL = 1.6 um with QUICK=1), eight runs a capsule; bounds wide enough
+# for forces 4-40 x the literal ones. The searches rerun when these arguments change (the .args stamp).
+INVERSE_SETS := $(RES_SET) --set run.end_displacement=0.75
 INVERSE_ARGS := --free kb,r_max --bounds kb=1:500,r_max=1.01:1.6 --tolerance 0.05 --jobs 2 --max-runs 8 --noise-runs 0 $(INVERSE_SETS)
 .PHONY: inverse
 inverse: $(FIGDIR)/inverse.md
-$(RUNDIR)/inverse/V/design.json: scenes/$(PRESET)/validation.ini $(RUNDIR)/.run-options
+$(RUNDIR)/inverse/.args: FORCE
+	@mkdir -p $(@D)
+	@echo "$(INVERSE_ARGS)" > $@.new
+	@if cmp -s $@.new $@; then rm -f $@.new; else mv -f $@.new $@; fi
+$(RUNDIR)/inverse/V/design.json: scenes/$(PRESET)/validation.ini $(RUNDIR)/.run-options $(RUNDIR)/inverse/.args
 	rm -rf $(@D) && mkdir -p $(dir $(@D))
 	$(CAPSIM) design $< --target-peak-force 1.46e-3 --target-displacement 0.54 $(INVERSE_ARGS) -o $(@D) || test -f $@
-$(RUNDIR)/inverse/B/design.json: scenes/$(PRESET)/grid-kb4.67-rmax1.03.ini $(RUNDIR)/.run-options
+$(RUNDIR)/inverse/B/design.json: scenes/$(PRESET)/grid-kb4.67-rmax1.03.ini $(RUNDIR)/.run-options $(RUNDIR)/inverse/.args
 	rm -rf $(@D) && mkdir -p $(dir $(@D))
 	$(CAPSIM) design $< --target-peak-force 0.54e-3 --target-displacement 0.45 $(INVERSE_ARGS) -o $(@D) || test -f $@
 $(FIGDIR)/inverse.md: $(RUNDIR)/inverse/V/design.json $(RUNDIR)/inverse/B/design.json $(SCRIPTS)/inverse.py
