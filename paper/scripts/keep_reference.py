@@ -155,9 +155,10 @@ def main():
         return
     d = os.path.join(a.out, a.mode)
     os.makedirs(d, exist_ok=True)
+    text = provenance(a)  # the tree's state before the copies below change it
     shutil.copyfile(os.path.join(a.figdir, "values.json"), os.path.join(d, "values.json"))
     with open(os.path.join(d, "provenance.md"), "w") as f:
-        f.write(provenance(a))
+        f.write(text)
     if a.mode == "full":
         keep_full(a)
     print("kept the %s stage as the reference in %s" % (a.mode, a.out))

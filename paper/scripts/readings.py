@@ -616,9 +616,12 @@ def group_lines(results, groups, margin, order):
         ok = [res["reading"]["name"] for res in ran if all(res["rows"][c]["result"] == "pass" for c in members)]
         unres = [res["reading"]["name"] for res in ran
                  if any(res["rows"][c]["result"] == "unresolved" for c in members)]
+        why = "; ".join("%s: %s" % (c, no_pass_reason(results, c)) for c in members
+                        if no_pass_reason(results, c)) if not ok else ""
         rows.append([group, ", ".join(members), "%d" % len(ran), ", ".join("`%s`" % n for n in ok) or "**none**",
-                     ", ".join("`%s`" % n for n in unres) or "-"])
-    lines += tb.markdown_table(["group", "claims", "readings that ran it", "pass", "unresolved"], rows)
+                     ", ".join("`%s`" % n for n in unres) or "-", why or "-"])
+    lines += tb.markdown_table(["group", "claims", "readings that ran it", "pass", "unresolved",
+                                "why none passes (measured)"], rows)
     if margin is not None:
         lines += ["", ("Best by the pre-registered rule: **%s**." % order[0]["reading"]["name"]) if margin["resolved"]
                   else "By the pre-registered rule the top two (`%s`, `%s`) are not separated by more than the noise "
@@ -706,11 +709,36 @@ def kb_hertz_lines(results, E, tol):
                                                              cr.mN(f), kb, used[0] if used else "no kb"), ""]
 
 
+def no_pass_reason(results, cid, detail=True):
+    """Why no reading passes claim CID ("" when one does or none ran it): the closest value (C1-C4) or an
+    example, with (detail) the measured reason."""
+    if any(res["rows"][cid]["result"] == "pass" for res in results):
+        return ""
+    ran = [res for res in results if res["rows"][cid]["result"] != "not run"]
+    if not ran:
+        return ""
+    if cid not in ("C1", "C2", "C3", "C4"):
+        return "fails under all %d readings that ran it; e.g. `%s`: %s.%s" % (
+            len(ran), ran[0]["reading"]["name"], ran[0]["rows"][cid]["capsim"],
+            exponent_reason(results) if cid == "C10" and detail else "")
+    best_r = min(ran, key=lambda res: abs((res["rows"][cid].get("metric") or 0) / res["paper"][cid] - 1))
+    v = best_r["rows"][cid].get("metric")
+    text = "closest %s under `%s`, paper %s (%s)." % (
+        "none" if v is None else ("%.3g mN" % (1e3 * v) if cid in ("C2", "C4") else "%.1f %%" % (100 * v)),
+        best_r["reading"]["name"], best_r["rows"][cid].get("paper", "-"),
+        "no reading ruptured" if v is None else "%.2g x the paper's value" % (v / best_r["paper"][cid]))
+    if detail:
+        text += {"C2": lambda: early_break_reason(results, best_r["paper"][cid]),
+                 "C4": lambda: pressure_reason(results, cid, best_r["paper"][cid])}.get(cid, lambda: "")()
+    return text
+
+
 def write_tables(results, best, claims, a, ranking):
     ids = [c["claim"] for c in claims]
     lines = ["# Readings of the paper: every claim under every reading (%s)" % a.mode, "",
              "Rule fixed before the runs (paper/PREREGISTRATION.md): the highest score over claim groups, each "
-             "group once, then the smallest C1-C4 error (sum of |capsim / paper - 1|). Best: **%s** (%s)." % (
+             "group once, then the smallest C1-C4 error (sum of |capsim / paper - 1|). First by the rule: **%s** "
+             "(%s); whether it is named best beside the noise floor: \"Ranking by the pre-registered rule\" below." % (
                  best["reading"]["name"], best["reading"]["label"]),
              ""]
     shown = {"pass": "pass", "FAIL": "FAIL", "unresolved": "unres.", "not run": "-"}
@@ -726,24 +754,9 @@ def write_tables(results, best, claims, a, ranking):
         for res in results])
     lines += ["", "## What no reading reaches", ""]
     for cid in ids:
-        if any(res["rows"][cid]["result"] == "pass" for res in results):
-            continue
-        ran = [res for res in results if res["rows"][cid]["result"] != "not run"]
-        if not ran:
-            continue
-        if cid in ("C1", "C2", "C3", "C4"):
-            best_r = min(ran, key=lambda res: abs((res["rows"][cid].get("metric") or 0) / res["paper"][cid] - 1))
-            v = best_r["rows"][cid].get("metric")
-            lines.append("- %s: closest %s under `%s`, paper %s (%s)." % (
-                cid, "none" if v is None else ("%.3g mN" % (1e3 * v) if cid in ("C2", "C4") else "%.1f %%" % (100 * v)),
-                best_r["reading"]["name"], best_r["rows"][cid].get("paper", "-"),
-                "no reading ruptured" if v is None else "%.2g x the paper's value" % (v / best_r["paper"][cid]))
-                + {"C2": lambda: early_break_reason(results, best_r["paper"][cid]),
-                   "C4": lambda: pressure_reason(results, cid, best_r["paper"][cid])}.get(cid, lambda: "")())
-        else:
-            lines.append("- %s: fails under all %d readings that ran it; e.g. `%s`: %s.%s" % (
-                cid, len(ran), ran[0]["reading"]["name"], ran[0]["rows"][cid]["capsim"],
-                exponent_reason(results) if cid == "C10" else ""))
+        reason = no_pass_reason(results, cid)
+        if reason:
+            lines.append("- %s: %s" % (cid, reason))
     lines += ["", "## Readings", ""]
     for res in results:
         r = res["reading"]
