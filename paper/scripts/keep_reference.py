@@ -49,15 +49,22 @@ def cpu_seconds(rundir, names):
     return total
 
 
+def changed_inputs(out):
+    """The tracked files that differ from HEAD, other than the reference outputs under OUT themselves
+    (a stage kept first and its readings second would otherwise mark each other's copies as changes)."""
+    outputs = os.path.relpath(os.path.abspath(out), git("rev-parse", "--show-toplevel") or ".") + os.sep
+    status = git("status", "--porcelain", "--untracked-files=no") or ""
+    return sorted({l[3:] for l in status.splitlines() if not l[3:].startswith(outputs)})
+
+
 def provenance(a):
     head = (git("rev-parse", "HEAD") or "unknown (not a git checkout)").strip()
-    dirty = git("status", "--porcelain", "--untracked-files=no")
+    dirty = changed_inputs(a.out)
     lines = ["# Reference outputs (%s): where they come from" % a.mode, "",
              "- made: %s by `make -C paper%s reference`" % (
                  datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
                  " QUICK=1" if a.mode == "quick" else ""),
-             "- commit: %s%s" % (head, " with uncommitted changes to: " + ", ".join(
-                 sorted({l[3:] for l in dirty.splitlines()})) if dirty else ""),
+             "- commit: %s%s" % (head, " with uncommitted changes to: " + ", ".join(dirty) if dirty else ""),
              "- runs: %.0f s (literal stage) + %.0f s (preset %s) of run time, one thread a run (wall time "
              "as measured, so longer on a shared machine: see the load average below)" % (
                  cpu_seconds(a.runs, cr.ALL_RUNS), cpu_seconds(a.preset_runs, cr.ALL_RUNS), a.preset)]
@@ -119,7 +126,7 @@ def keep_readings(figdir, capsim, out):
     """`make -C paper reference-readings`: the readings study alone (its tables, its noise floor, the inverse
     reading and a small copy of its figure) as the reference's readings, with where they come from."""
     head = (git("rev-parse", "HEAD") or "unknown").strip()
-    dirty = git("status", "--porcelain", "--untracked-files=no")  # before the copies below change the tree
+    dirty = changed_inputs(out)  # before the copies below change the tree
     for name in READINGS_FILES:
         src = os.path.join(figdir, name)
         if not os.path.exists(src):
@@ -130,7 +137,7 @@ def keep_readings(figdir, capsim, out):
     lines = ["# The readings study kept as the reference: where it comes from", "",
              "- made: %s by `make -C paper reference-readings`" % datetime.datetime.now(
                  datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
-             "- commit: %s%s" % (head, " with uncommitted changes" if dirty else ""),
+             "- commit: %s%s" % (head, " with uncommitted changes to: " + ", ".join(dirty) if dirty else ""),
              "- binary: %s" % version,
              "- READINGS: %s" % (os.environ.get("READINGS") or "(all)"),
              "- READING_CAPSULES: %s" % (os.environ.get("READING_CAPSULES") or "(all of each reading)")]
