@@ -31,8 +31,10 @@ KB47 = 4.67
 NEEDS = {
     "C1": ([K(KB47, 1.03)], "D1, D5, D7"),
     "C2": ([K(KB47, 1.03)], "D1, D5, D7"),
-    "C3": ([K(KB47, 1.2)], "D1, D5, D7"),
-    "C4": ([K(KB47, 1.2)], "D1, D5, D7"),
+    # kb 4.67 / r_max 1.2 is the validation capsule: its own run (to 75 % of H0, D67), not the grid's copy of
+    # it (to 70 %), so that C3 and C4 read the same rupture as C11 and C14 (one group) and the readings study.
+    "C3": (["validation"], "D1, D5, D7"),
+    "C4": (["validation"], "D1, D5, D7"),
     "C5": (cr.GRID_RUNS, "D5, D10"),
     "C6": (cr.GRID_RUNS, "D5, D10"),
     "C7": ([K(kb, r) for kb in (1.56, 14.0) for r in cr.GRID_RMAX], "D5, D10"),
@@ -249,8 +251,8 @@ def runs_only(check):
 FUNCS = {
     "C1": runs_only(lambda R: c_rupture_disp(R, K(KB47, 1.03))),
     "C2": runs_only(lambda R: c_breaking_load(R, K(KB47, 1.03))),
-    "C3": runs_only(lambda R: c_rupture_disp(R, K(KB47, 1.2))),
-    "C4": runs_only(lambda R: c_breaking_load(R, K(KB47, 1.2))),
+    "C3": runs_only(lambda R: c_rupture_disp(R, "validation")),
+    "C4": runs_only(lambda R: c_breaking_load(R, "validation")),
     "C5": runs_only(lambda R: c_order(R, "rupture")),
     "C6": runs_only(lambda R: c_order(R, "load")),
     "C7": runs_only(c_spread),

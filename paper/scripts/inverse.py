@@ -41,15 +41,23 @@ def lines_of(designs, sets):
                      "-" if rmax is None else "%.4g (printed %g)" % (rmax, prmax),
                      ", ".join("%s %.4g (%+.0f %%)" % (k, v, 100 * err.get(k, float("nan")))
                                for k, v in sorted(ach.items())) or "-"])
-    verdict = ("one consistent pair exists: both searches land within 10 % on kb" if consistent(kbs.get("V"), kbs.get("B"))
-               else "no consistent pair: the two capsules need kb values more than 10 % apart (or a search did not converge)")
+    stopped = [LABEL[cap] for cap, d in sorted(designs.items()) if found(d)[3] != "converged"]
+    if consistent(kbs.get("V"), kbs.get("B")):
+        verdict = "one consistent pair exists: both searches land within 10 %% on kb (%.3g and %.3g N/m)" % (
+            kbs["V"], kbs["B"])
+    else:
+        verdict = "no consistent pair: the two capsules need kb values more than 10 % apart (or a search did not converge)"
+    if stopped:
+        verdict += "; %s stopped before its tolerance, its best run shown" % " and ".join(stopped)
+    coarse = any(s.startswith("lattice.spacing=") for s in sets)
+    where = ("the search at a coarser lattice than the paper's: its kb and r_max are that lattice's" if coarse
+             else "at the paper's lattice, as the stage's runs")
     return ["## The inverse reading (fitted, not ranked)", "",
             "`capsim design` with kb and r_max free, targets the paper's rupture displacement and breaking load of "
-            "each kb = 4.67 N/m capsule, under the best fluid reading; every run with `%s` (the search at a coarser "
-            "lattice than the paper's: its kb and r_max are that lattice's). The best run of each search is shown, "
-            "with its error against the targets when the search stopped before its 5 %% tolerance. It is fitted to the "
-            "targets: reported, never ranked." % " ".join(sets), ""] + tb.markdown_table(
-        ["capsule", "design status", "runs", "kb found (N/m)", "r_max found", "achieved"], rows) + [
+            "each kb = 4.67 N/m capsule, under the best fluid reading; every run with `%s` (%s). The best run of "
+            "each search is shown, with its error against the targets when the search stopped before its 5 %% "
+            "tolerance. It is fitted to the targets: reported, never ranked." % (" ".join(sets), where), ""] + \
+        tb.markdown_table(["capsule", "design status", "runs", "kb found (N/m)", "r_max found", "achieved"], rows) + [
         "", "Both capsules are printed with kb = 4.67 N/m: %s." % verdict, ""]
 
 

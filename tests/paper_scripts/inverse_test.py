@@ -25,6 +25,13 @@ class Inverse(unittest.TestCase):
         text = "\n".join(inv.lines_of({"V": design(20.0, 1.3), "B": design(20.5, 1.05)}, ["x=1"]))
         self.assertIn("one consistent pair exists", text)
 
+    def test_the_lattice_and_a_stopped_search_are_said(self):
+        coarse = "\n".join(inv.lines_of({"V": design(20.0, 1.3), "B": design(20.5, 1.05)}, ["lattice.spacing=1.6e-6"]))
+        self.assertIn("coarser lattice", coarse)
+        paper = "\n".join(inv.lines_of({"V": design(20.0, 1.3), "B": design(20.5, 1.05, "max_runs")}, ["x=1"]))
+        self.assertIn("at the paper's lattice", paper)
+        self.assertIn("stopped before its tolerance", paper)
+
     def test_a_search_without_result(self):
         text = "\n".join(inv.lines_of({"V": design(None, None, "unreachable"), "B": design(20.0, 1.05)}, []))
         self.assertIn("unreachable", text)
