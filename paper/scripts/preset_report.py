@@ -53,7 +53,8 @@ def verdict(r):
 
 def summary_line(a, literal):
     best = load_claims(a.preset_figdir, a.mode)
-    return ("- Best reading of the paper's gaps, `%s` (%s; scene files `paper/scenes/%s/`): **%d of %d claims "
+    return ("- The preset, the best reading of the fluid and the drive (block 0 of the readings study), `%s` (%s; "
+            "scene files `paper/scenes/%s/`): **%d of %d claims "
             "pass**, against %d of %d under the literal reading; side by side below (\"The best reading beside "
             "the literal one\")." % (a.preset, label_of(a.preset), a.preset, npass(best), len(best),
                                      npass(literal), len(literal)))
