@@ -263,7 +263,7 @@ else ifneq ($(SKIP_READINGS),1)
 endif
 
 report: $(REPORT).md
-$(REPORT).md $(REPORT).html &: $(SCRIPTS)/report.py $(COMMON) $(CLAIMDATA) $(REPORT_INPUTS) $(ALLSUMM) DEVIATIONS.md
+$(REPORT).md $(REPORT).html &: $(SCRIPTS)/report.py $(SCRIPTS)/preset_report.py $(SCRIPTS)/fracture_mode.py $(COMMON) $(CLAIMDATA) $(REPORT_INPUTS) $(ALLSUMM) DEVIATIONS.md
 	$(PY) $(SCRIPTS)/report.py $(ARGS) --capsim $(CAPSIM) --figdir $(FIGDIR) --out $(REPORT) \
 	  --preset $(PRESET) --preset-runs $(PRESETRUNS) --preset-figdir $(PRESETFIG)
 
