@@ -299,6 +299,10 @@ def readings_section(a):
     inverse = os.path.join(a.figdir, "inverse.md")
     if os.path.exists(inverse):
         L += ["#" + l if l.startswith("## ") else l for l in read_md(inverse)] + [""]
+    noise = os.path.join(a.figdir, "readings-noise.md")
+    if os.path.exists(noise):  # the floor every verdict above stands beside (make -C paper readings-noise)
+        L += [("##" + l) if l.startswith("# ") else ("#" + l) if l.startswith("## ") else l
+              for l in read_md(noise)] + [""]
     if os.path.exists(os.path.join(a.figdir, "readings.png")):
         L += ["![readings](%s/readings.png)" % a.figdir, "",
               "Force curves of the readings against the paper's two stated breaking points. PDF: "
