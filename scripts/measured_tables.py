@@ -69,7 +69,7 @@ def stages(figures):
         total("`make -C paper runs` (full resolution)", "the 11 runs", "totals.full.literal.core_s"),
         total("`make -C paper preset` (full)", "the preset's 11 runs (part of `all`)", "totals.full.preset.core_s"),
         total("`make -C paper readings` (full), beyond the two above",
-              "the readings study's other 84 runs (what `make -C paper` adds to `SKIP_READINGS=1`)",
+              "the readings study's runs other than the literal reading's and the preset's (what `make -C paper` adds to `SKIP_READINGS=1`)",
               "totals.full.readings_extra.core_s"),
     ]
     out = ["| command | what it runs | wall | CPU | the runs' wall x threads, summed | peak memory of one process | "
