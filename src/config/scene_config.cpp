@@ -210,6 +210,12 @@ void read_integrator(KeyReader& r, SceneConfig& c) {
       r.number("integrator.max_step_travel", i.max_step_travel, "1 (ratio to lattice.spacing)", Range::positive(),
                "Blow-up guard: a particle that moves more than this x lattice.spacing in one step "
                "stops the run with a diagnostic (the step no longer resolves its motion).");
+  i.respa = static_cast<int>(r.integer(
+      "integrator.respa", i.respa, 1, 1000, "1 (fast steps per slow step)",
+      "Multiple time stepping (r-RESPA): the slow forces (density, SPH pressure and viscosity, the coupling's "
+      "virtual particles, gravity) are evaluated every this many fast steps and applied as half kicks of this x dt; "
+      "the fast ones (bonds, repulsion, the coupling's contact, plates) every step. Adaptive dt: the fast class "
+      "bounds dt, the slow class bounds this x dt. 1: velocity Verlet, every force every step."));
 }
 
 void read_run_output(KeyReader& r, SceneConfig& c) {

@@ -136,6 +136,10 @@ struct IntegratorParams {
   double skin_ratio = 0.3;       // skin / dL of the Verlet lists
   double max_speed = 100.0;      // m/s, any particle faster than this stops the run (blow-up guard)
   double max_step_travel = 0.5;  // -, ratio to lattice.spacing: a particle moving more in one step stops the run
+  // -, fast steps per slow step (r-RESPA, simulation/respa_step.cpp): the slow terms (the density pass, the
+  // SPH pressure and viscosity, the coupling's virtual particles, gravity) act every `respa` fast steps; 1 is
+  // plain velocity Verlet.
+  int respa = 1;
 };
 
 struct RunParams {

@@ -15,9 +15,12 @@ void FluidSolidCoupling::add_forces(const ForceContext& ctx, ForceAccumulator& a
   const PairList& fs = ctx.neighbors.fluid_solid();
   if (!fs.enabled) return;
   const double h_sq = sph_.support() * sph_.support();
-  const double sigma_sq = repulsion_.active() ? repulsion_.cutoff() * repulsion_.cutoff() : 0.0;
+  // A cutoff of 0 leaves a part out: the contact in a slow pass, the virtual particles in a fast one.
+  const bool contact = repulsion_.active() && pass_includes(ctx.parts, TimeClass::Fast);
+  const bool virtuals = sph_.virtual_particles() && pass_includes(ctx.parts, TimeClass::Slow);
+  const double sigma_sq = contact ? repulsion_.cutoff() * repulsion_.cutoff() : 0.0;
   const double m = sph_.fluid_mass(), c_sum = 2.0 * sph_.eos().sound_speed();
-  const double h_sq_virtual = sph_.virtual_particles() ? h_sq : 0.0;
+  const double h_sq_virtual = virtuals ? h_sq : 0.0;
   with_kernel(sph_.kernel(), [&](const auto& w) {
     with_viscosity(sph_.viscosity(), [&](const auto& visc) {
       const CouplingPair<std::decay_t<decltype(w)>, std::decay_t<decltype(visc)>> eval{p.density.data(),

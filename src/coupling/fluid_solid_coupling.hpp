@@ -20,6 +20,9 @@
 // 2. Repulsion, Eq. 12 (see repulsion/repulsive_pair.hpp), for r < sigma.
 // Fast class, for the contact: its dt bound is the Gershgorin frequency of the
 // stiffness Eq. 12 sums into (the virtual particles add none; forces/dt_limits.hpp).
+// Its two parts are in different classes: the contact is fast, the virtual
+// particles (pressure and no-slip, which read the density pass) slow; under
+// integrator.respa > 1 a pass of one class evaluates that part alone (has_part).
 #include "forces/force_term.hpp"
 #include "forces/pair_loop.hpp"
 #include "repulsion/repulsion_lammps.hpp"
@@ -93,6 +96,10 @@ class FluidSolidCoupling final : public ForceTerm {
   bool reads_density() const override { return true; }
   void add_forces(const ForceContext& ctx, ForceAccumulator& acc, TermReport& report) override;
   TimeClass time_class() const override { return TimeClass::Fast; }
+  // Fast: the Eq. 12 contact; slow: the virtual particles.
+  bool has_part(TimeClass c) const override {
+    return c == TimeClass::Fast ? repulsion_.active() : sph_.virtual_particles();
+  }
   void add_dt_limits(const LimitScan& scan, DtLimits& limits) const override {
     limits.add_frequency(TimeClass::Fast, scan.omega_sq_max, name());
   }

@@ -28,6 +28,11 @@ void DtLimits::clear() {
 void DtLimits::add(TimeClass c, double dt, const char* what, const ForceTerm& term, int id) {
   DtBound b;
   b.dt = dt;
+  // A division by 1 would keep the bits, but velocity Verlet's path should not even look different.
+  if (c == TimeClass::Slow && respa_ > 1) {
+    b.dt = dt / respa_;
+    b.respa = respa_;
+  }
   b.what = what;
   b.source = term.name();
   b.time_class = c;
@@ -63,6 +68,10 @@ std::vector<DtBound> DtLimits::bounds() const {
     b.what = "stiffness";
     for (const char* s : f.sources) b.source += (b.source.empty() ? "" : ", ") + std::string(s);
     b.time_class = c;
+    if (c == TimeClass::Slow && respa_ > 1) {
+      b.dt /= respa_;
+      b.respa = respa_;
+    }
     out.push_back(std::move(b));
   }
   out.insert(out.end(), integrator_.begin(), integrator_.end());
@@ -87,7 +96,9 @@ double DtLimits::tightest(TimeClass c) const {
 
 double DtLimits::tightest_stiffness(TimeClass c) const {
   const Frequency& f = frequency_[index(c)];
-  return f.set && f.omega_sq > 0 ? 2.0 / std::sqrt(f.omega_sq) : kNoDtLimit;
+  if (!(f.set && f.omega_sq > 0)) return kNoDtLimit;
+  const double dt = 2.0 / std::sqrt(f.omega_sq);
+  return c == TimeClass::Slow && respa_ > 1 ? dt / respa_ : dt;
 }
 
 DtBound DtLimits::limiting() const {
@@ -100,8 +111,10 @@ DtBound DtLimits::limiting() const {
 std::string DtLimits::limiting_term() const {
   const DtBound b = limiting();
   if (b.dt >= kNoDtLimit) return "nothing (dt_max)";
+  const std::string per_outer =
+      b.respa > 1 ? ", on the outer step of integrator.respa = " + std::to_string(b.respa) + " fast steps" : "";
   return std::string(b.what) + " (" + b.source +
-         (b.integrator ? "" : std::string(", ") + time_class_name(b.time_class)) + ")";
+         (b.integrator ? "" : std::string(", ") + time_class_name(b.time_class)) + per_outer + ")";
 }
 
 double DtLimits::of(const std::string& what) const {

@@ -5,9 +5,10 @@
 //   Fast  stiff springs and contacts (bonds, Eq. 12 repulsion, the coupling's
 //         contact, walls, the force-driven plate): short oscillation periods;
 //   Slow  the SPH fluid's pressure and viscosity, body forces.
-// A multiple-time-stepping integrator would step each class with its own dt;
-// while there is one integrator, dt is bounded by both classes and by the
-// integrator's own bound (force/acceleration, sqrt(L / a_max)).
+// Velocity Verlet (integrator.respa = 1) bounds its one dt by both classes and by
+// the integrator's own bound (force/acceleration, sqrt(L / a_max)). Multiple time
+// stepping (integrator.respa = K > 1) steps the slow class every K fast steps: a
+// slow bound then bounds K dt, and enters the fast dt divided by K (set_respa).
 //
 // Two kinds of bound:
 //   closed form  a dt in s (SPH: acoustic h / (c + v_max), viscous h^2 / (8 nu));
@@ -52,6 +53,7 @@ struct DtBound {
   TimeClass time_class = TimeClass::Fast;
   const ForceTerm* term = nullptr;  // closed form: the term whose limit_measure ranks the particle behind it
   int id = 0;                       // closed form: which of the term's bounds
+  int respa = 1;                    // a slow bound under integrator.respa = K > 1: dt is the bound / K
 };
 
 class DtLimits {
@@ -64,9 +66,14 @@ class DtLimits {
   // The integrator's own bound, s (in neither class).
   void add_integrator(double dt, const char* what);
 
+  // integrator.respa = k: the slow class acts every k fast steps, so its bounds bound k dt and
+  // every bound below is on the fast dt (a slow one divided by k). Default 1; clear() keeps it.
+  void set_respa(int k) { respa_ = k; }
+
   // Every bound: the closed forms in the order given, then each class's stiffness bound, then the integrator's.
   std::vector<DtBound> bounds() const;
-  // s: the smallest bound (kNoDtLimit for none); of one class (the integrator's bounds not included).
+  // s: the smallest bound on the fast dt (kNoDtLimit for none); of one class (the integrator's bounds
+  // not included; a slow one as the bound on the fast dt, divided by the respa ratio).
   double tightest() const;
   double tightest(TimeClass c) const;
   // The bound that sets tightest() (the first of equal ones); dt = kNoDtLimit when there is none.
@@ -86,6 +93,7 @@ class DtLimits {
   std::vector<DtBound> closed_;
   Frequency frequency_[2];  // by TimeClass
   std::vector<DtBound> integrator_;
+  int respa_ = 1;
 };
 
 }  // namespace capsim

@@ -42,6 +42,14 @@ struct ForceAccumulator {
     });
   }
 
+  // Zeroes p.force alone of the particles of `blocks` (a pass that adds no stiffness: the slow
+  // class's under integrator.respa > 1, which keeps the fast pass's stiffness sums).
+  static void clear_forces(ParticleSystem& p, std::initializer_list<IndexRange> blocks) {
+    Vec3* const f = p.force.data();
+#pragma omp parallel
+    for_each_in_blocks(blocks, [=](std::uint32_t i) { f[i] = Vec3::Zero(); });
+  }
+
   // Adds the other threads' buffers into the bound p.force and stiffness (which the
   // caller zeroed before the terms ran): both in one loop, one pass and one barrier, each
   // element summed in thread order as ThreadBuffers::reduce_into_target does.

@@ -69,6 +69,11 @@ class ForceTerm {
 
   // Fast (stiff springs and contacts) or slow (the fluid's pressure and viscosity, body forces).
   virtual TimeClass time_class() const = 0;
+  // Whether the term has a part in class c (integrator.respa > 1 evaluates the classes apart: a pass of
+  // one class runs the terms with a part in it, ForceContext::parts). A term is in its own class; a term
+  // with parts in both (the coupling: contact fast, virtual particles slow) says so and evaluates only
+  // the parts of ctx.parts.
+  virtual bool has_part(TimeClass c) const { return c == time_class(); }
   // Adds this term's bounds on dt at the state the closing pass measured: a stiff term its
   // frequency (DtLimits::add_frequency with scan.omega_sq_max, the stiffness it sums into), a term
   // with a closed-form limit that limit (DtLimits::add); a term with no bound adds nothing.

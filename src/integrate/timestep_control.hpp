@@ -5,7 +5,8 @@
 // force-driven plate's), and the integrator's own bound
 //   force  sqrt(L / a_max)   (L = h with fluid, else dL; Simulation adds it)
 // dt = safety * min(every bound), at most dt_max, growing by at most 10 % per step.
-// With one integrator the minimum is over both time classes.
+// Over both time classes; under integrator.respa = K a slow bound enters divided by K
+// (DtLimits::set_respa: it bounds the outer step K dt).
 #include <string>
 
 #include "forces/dt_limits.hpp"

@@ -78,6 +78,27 @@ KickScan closing_kick(ParticleSystem& p, double half_dt, const std::vector<doubl
   return kick_and_scan(p, half_dt, true, stiffness, speed_limit_sq);
 }
 
+void impulse_kick(ParticleSystem& p, double half_dt, const std::vector<Vec3>& force) {
+  Vec3* const vel = p.velocity.data();
+  const Vec3* const f = force.data();
+  const double* const mass = p.mass.data();
+  const std::uint8_t* const active = p.active.data();
+#pragma omp parallel
+  for_each_in_blocks({p.fluid, p.shell}, [=](std::uint32_t i) {
+    if (active[i]) vel[i] += (half_dt / mass[i]) * f[i];
+  });
+}
+
+void predict_velocity(const ParticleSystem& p, double half_dt, const std::vector<Vec3>& force,
+                      std::vector<Vec3>& v_est) {
+  const Vec3* const vel = p.velocity.data();
+  const Vec3* const f = force.data();
+  const double* const mass = p.mass.data();
+  Vec3* const ve = v_est.data();
+#pragma omp parallel
+  for_each_in_blocks({p.fluid, p.shell}, [=](std::uint32_t i) { ve[i] = vel[i] + (half_dt / mass[i]) * f[i]; });
+}
+
 KickScan scan_state(const ParticleSystem& p, const std::vector<double>& stiffness, double speed_limit_sq) {
   // The pass with kick = false only reads p.
   return kick_and_scan(const_cast<ParticleSystem&>(p), 0.0, false, stiffness, speed_limit_sq);

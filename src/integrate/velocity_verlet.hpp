@@ -46,6 +46,15 @@ struct KickScan {
 // v += dt/2 F/m, then the scan above (stiffness: N/m per particle).
 KickScan closing_kick(ParticleSystem& p, double half_dt, const std::vector<double>& stiffness, double speed_limit_sq);
 
+// The slow half kick of multiple time stepping (simulation/respa_step.cpp): v += half_dt F/m over
+// the active free particles, with F (N per particle) the slow force held apart from p.force.
+void impulse_kick(ParticleSystem& p, double half_dt, const std::vector<Vec3>& force);
+
+// v_est = v + half_dt F/m of the free particles: the predicted velocity at the end of an outer step
+// that the slow viscous terms read, before its closing slow half kick (F the last slow force, N).
+void predict_velocity(const ParticleSystem& p, double half_dt, const std::vector<Vec3>& force,
+                      std::vector<Vec3>& v_est);
+
 // The same scan without a kick (state at rest, before the first step).
 KickScan scan_state(const ParticleSystem& p, const std::vector<double>& stiffness, double speed_limit_sq);
 

@@ -59,6 +59,10 @@ void scalar_fields(C& c, D&& on_double, I&& on_int) {
 const char* kPosition = "/particles/position";
 const char* kVelocity = "/particles/velocity";
 const char* kForce = "/particles/force";
+// integrator.respa > 1 only: the slow class's force, and its loads on the plates (attributes).
+const char* kSlowForce = "/particles/slow_force";
+const char* kSlowLoadUpper = "slow_load_upper_N";
+const char* kSlowLoadLower = "slow_load_lower_N";
 const char* kReference = "/particles/neighbor_reference";
 const char* kDensity = "/particles/density";
 const char* kPressure = "/particles/pressure";
@@ -119,6 +123,11 @@ Checkpoint read_checkpoint_file(const fs::path& path) {
   read_array(f, path, kPosition, H5T_NATIVE_DOUBLE, n, 3, s.position);
   read_array(f, path, kVelocity, H5T_NATIVE_DOUBLE, n, 3, s.velocity);
   read_array(f, path, kForce, H5T_NATIVE_DOUBLE, n, 3, s.force);
+  if (h5::exists(f, kSlowForce)) {
+    read_array(f, path, kSlowForce, H5T_NATIVE_DOUBLE, n, 3, s.slow_force);
+    s.slow_load_upper = h5::read_double_attribute(r, kSlowLoadUpper);
+    s.slow_load_lower = h5::read_double_attribute(r, kSlowLoadLower);
+  }
   read_array(f, path, kReference, H5T_NATIVE_DOUBLE, n, 3, s.neighbor_reference);
   read_array(f, path, kDensity, H5T_NATIVE_DOUBLE, n, 1, s.density);
   read_array(f, path, kPressure, H5T_NATIVE_DOUBLE, n, 1, s.pressure);
@@ -140,6 +149,7 @@ void write_checkpoint_content(hid_t f, const Checkpoint& c) {
   write_vectors(f, kPosition, s.position, "m");
   write_vectors(f, kVelocity, s.velocity, "m s-1");
   write_vectors(f, kForce, s.force, "N");
+  if (!s.slow_force.empty()) write_vectors(f, kSlowForce, s.slow_force, "N");
   write_vectors(f, kReference, s.neighbor_reference, "m");
   write_array(f, kDensity, H5T_NATIVE_DOUBLE, s.density, "kg m-3");
   write_array(f, kPressure, H5T_NATIVE_DOUBLE, s.pressure, "Pa");
@@ -160,6 +170,10 @@ void write_checkpoint_content(hid_t f, const Checkpoint& c) {
   h5::set_attribute(r, "scene_file", c.scene_file);
   h5::set_attribute(r, "compressing", std::int64_t(s.compressing));
   h5::set_attribute(r, "neighbor_builds", std::int64_t(s.neighbor_builds));
+  if (!s.slow_force.empty()) {
+    h5::set_attribute(r, kSlowLoadUpper, s.slow_load_upper);
+    h5::set_attribute(r, kSlowLoadLower, s.slow_load_lower);
+  }
   scalar_fields(
       c, [&](const char* name, double v) { h5::set_attribute(r, name, v); },
       [&](const char* name, std::int64_t v) { h5::set_attribute(r, name, v); });

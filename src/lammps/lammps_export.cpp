@@ -216,6 +216,7 @@ std::string not_carried_because(const std::string& key) {
       {"integrator.dt_min", "the adaptive timestep"},
       {"integrator.max_speed", "capsim's blow-up guard"},
       {"integrator.max_step_travel", "capsim's blow-up guard"},
+      {"integrator.respa", "capsim's multiple time stepping: the exported run applies every force every step"},
       {"run.max_time", "the LAMMPS run's length is -var steps (default: to run.end_displacement)"},
       {"run.max_steps", "the LAMMPS run's length is -var steps (default: to run.end_displacement)"},
       {"coupling.virtual_particles", "capsim's virtual particles"},

@@ -25,6 +25,11 @@ class UpperPlate {
   void drift(double t, double dt);
   // Half kick of the force-driven plate under its current load.
   void kick(double half_dt, double load, double t);
+  // The slow half kick of multiple time stepping: v += half_dt x load / M (force drive; the
+  // applied force and the damping act in the fast kicks).
+  void impulse(double half_dt, double load) {
+    if (force_driven()) v_ += half_dt * load / params_.mass;
+  }
   bool force_driven() const { return params_.drive == PlateDrive::Force; }
   // Force drive: the plate's frequency 2 K / M (K = scan.upper_plate_stiffness); nothing at constant speed.
   void add_dt_limits(const LimitScan& scan, DtLimits& limits) const {

@@ -32,7 +32,8 @@ Simulation::Simulation(const SceneConfig& config)
       scene_(build_scene(config)),
       terms_(build_terms(config, scene_, omp_get_max_threads())),
       plate_(config.plates, scene_.plates.upper_z, config.settle.duration),
-      dt_control_(config.integrator.safety, config.integrator.dt_max, config.integrator.dt_min) {
+      dt_control_(config.integrator.safety, config.integrator.dt_max, config.integrator.dt_min),
+      respa_(config.integrator.respa) {
   ParticleSystem& p = scene_.particles;
   const int threads = omp_get_max_threads();
   if (threads > OrderedSum::kMaxThreads)
@@ -50,7 +51,10 @@ Simulation::Simulation(const SceneConfig& config)
   }
   neighbors_.configure(neighbor_plan(), p);
   neighbors_.build(p);
-  compute_forces();
+  if (respa_ > 1)
+    start_respa();
+  else
+    compute_forces();
   dt_ =
       config.integrator.mode == TimestepMode::Fixed ? config.integrator.dt : dt_control_.next(stability_limits(), 0.0);
 }
@@ -102,6 +106,19 @@ void Simulation::refresh_neighbors(bool free_particles_moved) {
 }
 
 void Simulation::step() {
+  if (respa_ > 1) {
+    respa_step();
+    return;
+  }
+  const KickScan scan = verlet_step(PassParts::All);
+  if (config_.integrator.mode == TimestepMode::Adaptive) {
+    const double t0 = omp_get_wtime();
+    dt_ = next_adaptive_dt(scan);
+    times_.integrate += omp_get_wtime() - t0;
+  }
+}
+
+KickScan Simulation::verlet_step(PassParts parts) {
   ParticleSystem& p = scene_.particles;
   const double t0 = omp_get_wtime();
   const double half = 0.5 * dt_;
@@ -125,7 +142,7 @@ void Simulation::step() {
 
   refresh_neighbors(moved);
   const BondBreakRule rule{config_.shell.break_ratio, step_, time_};
-  const std::size_t broke = compute_forces(kAllTerms, &rule, true);
+  const std::size_t broke = compute_forces(kAllTerms, &rule, true, parts);
   if (broke > 0 && first_break_step_ < 0) {
     first_break_step_ = step_;
     first_break_displacement_ = displacement();
@@ -136,21 +153,36 @@ void Simulation::step() {
   const KickScan scan = closing_kick(p, half, stiffness_, limit * limit);
   plate_.kick(half, loads_.upper, time_);
   check_blow_up(scan);
-  if (config_.integrator.mode == TimestepMode::Adaptive) dt_ = next_adaptive_dt(scan);
   times_.integrate += omp_get_wtime() - t1;
+  return scan;
 }
 
 void Simulation::compute_forces(std::uint32_t terms) { compute_forces(terms, nullptr); }
 
-std::size_t Simulation::compute_forces(std::uint32_t terms, const BondBreakRule* breaking, bool free_zeroed) {
+void Simulation::compute_class_forces(TimeClass c) {
+  compute_forces(kAllTerms, nullptr, false, c == TimeClass::Fast ? PassParts::Fast : PassParts::Slow);
+}
+
+std::size_t Simulation::compute_forces(std::uint32_t terms, const BondBreakRule* breaking, bool free_zeroed,
+                                       PassParts parts) {
   ParticleSystem& p = scene_.particles;
-  if (free_zeroed)
+  // A slow pass adds no stiffness and keeps the fast pass's sums (the adaptive dt and the plate read them).
+  const bool slow = parts == PassParts::Slow;
+  if (slow)
+    ForceAccumulator::clear_forces(p, {p.fluid, p.shell, p.lower_plate, p.upper_plate});
+  else if (free_zeroed)
     ForceAccumulator::clear(p, stiffness_, {p.lower_plate, p.upper_plate});
   else
     ForceAccumulator::clear(p, stiffness_, {p.fluid, p.shell, p.lower_plate, p.upper_plate});
   acc_.potential_energy = 0;
-  const ForceContext ctx{p, velocity_estimate_, neighbors_, scene_.bonds, plate_.z(), scene_.plates.lower_z, breaking};
-  auto chosen = [&](const ForceTerm& term) { return (terms & term.bit()) != 0; };
+  const ForceContext ctx{p,          velocity_estimate_,    neighbors_, scene_.bonds,
+                         plate_.z(), scene_.plates.lower_z, breaking,   parts};
+  auto chosen = [&](const ForceTerm& term) {
+    return (terms & term.bit()) != 0 &&
+           (parts == PassParts::All || term.has_part(parts == PassParts::Fast ? TimeClass::Fast : TimeClass::Slow));
+  };
+  const bool track_stiffness = acc_.track_stiffness;
+  if (slow) acc_.track_stiffness = false;
 
   double t = omp_get_wtime();
   auto lap = [&](double& stage) {
@@ -158,8 +190,10 @@ std::size_t Simulation::compute_forces(std::uint32_t terms, const BondBreakRule*
     stage += now - t;
     t = now;
   };
+  // The density pass is slow: a fast pass reads the density of the last slow one.
   bool density = false;
   for (const auto& term : terms_.terms) density = density || (chosen(*term) && term->reads_density());
+  density = density && parts != PassParts::Fast;
   if (density) terms_.sph->compute_density(ctx);
   lap(times_.density);
   TermReport report;
@@ -172,7 +206,9 @@ std::size_t Simulation::compute_forces(std::uint32_t terms, const BondBreakRule*
   lap(times_.repulsion);
   for (const auto& term : terms_.terms)
     if (chosen(*term) && term->after_reduction()) term->add_forces(ctx, acc_, report);
+  acc_.track_stiffness = track_stiffness;
   loads_ = plate_loads(report);
+  if (slow) loads_.upper_stiffness = 0;  // the fast pass's, summed into stiffness_
   return report.bonds_broken;
 }
 
@@ -228,6 +264,7 @@ DtLimits Simulation::stability_limits() const {
 DtLimits Simulation::stability_limits(const KickScan& scan) const {
   const LimitScan measured{scan.speed_sq_max, scan.fluid_density_max, scan.omega_sq_max, loads_.upper_stiffness};
   DtLimits l;
+  l.set_respa(respa_);
   for (const auto& term : terms_.terms) term->add_dt_limits(measured, l);
   plate_.add_dt_limits(measured, l);
   // The integrator's own: a step resolves the motion at the largest acceleration over the

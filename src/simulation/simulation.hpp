@@ -1,6 +1,7 @@
 #pragma once
 // One capsule compression: the scene, its force terms, the integrator and the
-// plate drive. step() advances one timestep; observe() measures.
+// plate drive. step() advances one timestep (under integrator.respa = K > 1 one
+// outer step of K fast steps, simulation/respa_step.cpp); observe() measures.
 #include <memory>
 #include <string>
 
@@ -34,6 +35,9 @@ class Simulation {
 
   // Forces of the chosen terms at the current state (diagnostics, tests).
   void compute_forces(std::uint32_t terms = kAllTerms);
+  // Forces of the parts of one time class alone at the current state, as the passes of
+  // integrator.respa > 1 make them (slow: the density pass too, and no stiffness; tests).
+  void compute_class_forces(TimeClass c);
   // J, of the chosen terms (recomputes their forces). The SPH fluid's internal
   // energy sum m u(rho) is not in it (tests/energy_support.hpp adds it).
   double potential_energy(std::uint32_t terms = kAllTerms);
@@ -59,7 +63,8 @@ class Simulation {
   StageTimes& times() { return times_; }
   double time() const { return time_; }
   std::int64_t step_count() const { return step_; }
-  double dt() const { return dt_; }
+  double dt() const { return dt_; }  // s, the fast step (integrator.respa > 1: the outer step is respa x dt)
+  int respa() const { return respa_; }
   double dt_min_used() const { return dt_min_used_; }
   double dt_max_used() const { return dt_max_used_; }
   std::int64_t first_break_step() const { return first_break_step_; }
@@ -81,13 +86,23 @@ class Simulation {
 
  private:
   NeighborPlan neighbor_plan() const;
+  // One velocity-Verlet step of the forces of `parts` (every force, or the fast ones under
+  // integrator.respa > 1), up to and including the blow-up check; returns the closing scan.
+  KickScan verlet_step(PassParts parts);
+  // integrator.respa > 1 (respa_step.cpp): one outer step; the start of it (the forces of each class apart).
+  void respa_step();
+  void start_respa();
+  // p.force and loads_ as the outputs see them: the fast and the slow parts summed.
+  void sum_respa_parts();
   // Rebuilds the lists when a free particle moved too far (the drift pass tested them) or a plate did.
   void refresh_neighbors(bool free_particles_moved);
   void deactivate_escaped();
   void move_upper_plate_particles();
   // The forces; with `breaking`, overstretched bonds break in the same pass (returns how many).
   // `free_zeroed`: the drift pass has already zeroed the fluid and shell forces and stiffness.
-  std::size_t compute_forces(std::uint32_t terms, const BondBreakRule* breaking, bool free_zeroed = false);
+  // `parts`: every term, or the parts of one time class (a slow pass keeps the stiffness sums).
+  std::size_t compute_forces(std::uint32_t terms, const BondBreakRule* breaking, bool free_zeroed = false,
+                             PassParts parts = PassParts::All);
   // Loads on the plates after a pass: from an analytic-plate term, or summed over the plate particles.
   PlateLoads plate_loads(const TermReport& report) const;
   double& stage_time(Stage stage);  // the StageTimes bucket of a stage
@@ -110,7 +125,12 @@ class Simulation {
   std::vector<double> stiffness_;        // N/m per particle
   std::vector<Vec3> velocity_estimate_;  // m/s
   std::vector<double> upper_plate_base_z_;
-  PlateLoads loads_;
+  PlateLoads loads_;  // N, N/m; under integrator.respa > 1 the sum of the two below
+  // integrator.respa > 1: the forces (N) and plate loads of each class at the current positions;
+  // p.force holds their sum between steps (what the outputs and the checkpoint see).
+  int respa_ = 1;
+  std::vector<Vec3> fast_force_, slow_force_;
+  PlateLoads fast_loads_, slow_loads_;
   StageTimes times_;
   double time_ = 0, dt_ = 0, dt_min_used_ = 0, dt_max_used_ = 0;
   double compression_start_ = 0, contact_gap_ = 0;

@@ -23,7 +23,12 @@ void Simulation::save_state(SimulationState& s) const {
   const ParticleSystem& p = scene_.particles;
   s.position = p.position;
   s.velocity = p.velocity;
-  s.force = p.force;
+  // Under integrator.respa > 1 p.force and loads_ are the sums the outputs see; the state keeps the parts.
+  const bool split = respa_ > 1;
+  s.force = split ? fast_force_ : p.force;
+  s.slow_force = slow_force_;
+  s.slow_load_upper = slow_loads_.upper;
+  s.slow_load_lower = slow_loads_.lower;
   s.density = p.density;
   s.pressure = p.pressure;
   s.active = p.active;
@@ -33,9 +38,10 @@ void Simulation::save_state(SimulationState& s) const {
   s.bond_break_time = scene_.bonds.broken_time();
   s.plate_z = plate_.z();
   s.plate_velocity = plate_.velocity();
-  s.load_upper = loads_.upper;
-  s.load_lower = loads_.lower;
-  s.load_upper_stiffness = loads_.upper_stiffness;
+  const PlateLoads& loads = split ? fast_loads_ : loads_;
+  s.load_upper = loads.upper;
+  s.load_lower = loads.lower;
+  s.load_upper_stiffness = loads.upper_stiffness;
   s.step = step_;
   s.time = time_;
   s.dt = dt_;
@@ -54,6 +60,7 @@ void Simulation::restore(const SimulationState& s) {
   check_size(s.position.size(), n, "position");
   check_size(s.velocity.size(), n, "velocity");
   check_size(s.force.size(), n, "force");
+  if (respa_ > 1) check_size(s.slow_force.size(), n, "slow_force (integrator.respa > 1)");
   check_size(s.density.size(), n, "density");
   check_size(s.pressure.size(), n, "pressure");
   check_size(s.active.size(), n, "active");
@@ -74,6 +81,13 @@ void Simulation::restore(const SimulationState& s) {
   scene_.bonds.restore_record(s.bond_break_step, s.bond_break_time);
   plate_.restore(s.plate_z, s.plate_velocity);
   loads_ = PlateLoads{s.load_upper, s.load_lower, s.load_upper_stiffness};
+  if (respa_ > 1) {
+    fast_force_ = s.force;
+    slow_force_ = s.slow_force;
+    fast_loads_ = loads_;
+    slow_loads_ = PlateLoads{s.slow_load_upper, s.slow_load_lower, 0.0};
+    sum_respa_parts();
+  }
   step_ = s.step;
   time_ = s.time;
   dt_ = s.dt;

@@ -13,11 +13,15 @@ namespace capsim {
 
 struct SimulationState {
   // Particles (all of them, plates included).
-  std::vector<Vec3> position;    // m
-  std::vector<Vec3> velocity;    // m/s
-  std::vector<Vec3> force;       // N, at the current positions: the next half kick uses them
-  std::vector<double> density;   // kg/m^3
-  std::vector<double> pressure;  // Pa
+  std::vector<Vec3> position;  // m
+  std::vector<Vec3> velocity;  // m/s
+  std::vector<Vec3> force;     // N, at the current positions: the next half kick uses them
+  // integrator.respa > 1: `force` and the loads below are the fast class's, these the slow class's
+  // (the outer step's opening slow kick uses them); empty and 0 under velocity Verlet.
+  std::vector<Vec3> slow_force;                     // N
+  double slow_load_upper = 0, slow_load_lower = 0;  // N
+  std::vector<double> density;                      // kg/m^3
+  std::vector<double> pressure;                     // Pa
   std::vector<std::uint8_t> active;
   // Positions at the last neighbour-list build: the lists (and the order in
   // which they sum forces) are rebuilt from these.
