@@ -472,3 +472,60 @@ TEST(Oracle, SphereQuadShellWallsBilinearNearestOnly) {
       test::config_with(small_capsule({"shell.lattice=sphere_quad", "shell.next_nearest_bonds=false",
                                        "plates.model=wall", "shell.bond_law=bilinear", "shell.soften_ratio=1.08"})));
 }
+
+// integrator.respa > 1 evaluates the two time classes apart (simulation/respa_step.cpp): the fast
+// pass (bonds, the coupling's contact, shell-plate or wall repulsion; no density pass) and the slow
+// one (the density pass, SPH, the coupling's virtual particles, gravity; no stiffness) against the
+// oracle's classes, after four outer steps from a jittered state, at 1 and 2 threads.
+namespace {
+
+void check_class_split(const SceneConfig& config) {
+  for (int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    Simulation sim(config);
+    ASSERT_EQ(sim.respa(), 3);
+    jitter(sim, 0.2 * config.integrator.skin_ratio * config.lattice.spacing, 0.05, 41);
+    for (int k = 0; k < 4; ++k) sim.step();
+    const std::string stage = std::to_string(threads) + " threads";
+    const ParticleSystem& p = sim.particles();
+    const bool tracked = config.integrator.mode == TimestepMode::Adaptive;
+
+    const std::vector<double> density_before = p.density;
+    sim.compute_class_forces(TimeClass::Fast);
+    const std::vector<Vec3> fast_force = p.force;
+    const std::vector<double> fast_stiffness = sim.stiffness();
+    EXPECT_TRUE(p.density == density_before) << stage << ": a fast pass ran the density pass";
+    // A fast pass's state is the oracle's (the density it reads is the last slow pass's, not used by its parts).
+    const oracle::State s = state_of(sim);
+    const std::vector<double> rho = oracle::density(s);
+    int acted = expect_matches(fast_force, fast_stiffness, oracle::fast_class(s, rho), p, tracked, stage + " / fast");
+    EXPECT_GT(acted, 0) << stage << ": the fast class acts on no particle";
+
+    sim.compute_class_forces(TimeClass::Slow);
+    EXPECT_TRUE(sim.stiffness() == fast_stiffness) << stage << ": a slow pass changed the fast stiffness sums";
+    int bad = 0;
+    for (auto i = p.fluid.begin; i < p.fluid.end; ++i)
+      if (p.active[i] && !(std::abs(p.density[i] - rho[i]) <= kTol * rho[i])) ++bad;
+    EXPECT_EQ(bad, 0) << stage << ": densities of the slow pass";
+    acted = expect_matches(p.force, fast_stiffness, oracle::slow_class(s, rho), p, false, stage + " / slow");
+    EXPECT_GT(acted, 0) << stage << ": the slow class acts on no particle";
+
+    // The two classes together are every term.
+    std::vector<Vec3> sum = fast_force;
+    for (std::size_t i = 0; i < p.size(); ++i) sum[i] += p.force[i];
+    expect_matches(sum, fast_stiffness, oracle::all_terms(s, rho), p, false, stage + " / fast + slow");
+  }
+  omp_set_num_threads(2);
+}
+
+}  // namespace
+
+TEST(Oracle, RespaClassSplitParticlePlatesNoSlipGravity) {
+  check_class_split(test::config_with(
+      small_capsule({"integrator.respa=3", "shell.damping_ratio=0.3", "settle.gravity=9.81", "plates.speed=2"})));
+}
+
+TEST(Oracle, RespaClassSplitWallsFreeSlipMorris) {
+  check_class_split(test::config_with(small_capsule({"integrator.respa=3", "plates.model=wall", "plates.speed=2",
+                                                     "coupling.no_slip=false", "fluid.viscosity_law=morris"})));
+}

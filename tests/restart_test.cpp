@@ -108,6 +108,33 @@ TEST(Restart, AfterACrashReachesTheUninterruptedStateBitForBit) {
   EXPECT_EQ(h5::read_int_attribute(params.id(), "last_restart_step"), ckpt.state.step);
 }
 
+TEST(Restart, UnderRespaAfterACrashReachesTheUninterruptedStateBitForBit) {
+  // integrator.respa = 3: checkpoints are written between outer steps and hold the slow class's
+  // force apart (simulation/respa_step.cpp); the crash comes at the first outer step past step 200.
+  const std::string scene = kScene + " --set integrator.respa=3";
+  const fs::path ref = fresh_dir("capsim_restart_respa_ref"), cut = fresh_dir("capsim_restart_respa_cut");
+  const fs::path err = fs::path(testing::TempDir()) / "capsim_restart_respa.err";
+  ASSERT_EQ(run_capsim("run " + scene + " -o " + ref.string(), err), 0) << slurp(err);
+  ASSERT_EQ(run_capsim("run " + scene + " -o " + cut.string() + " --crash-after-steps 200", err), 137);
+  const Checkpoint ckpt = read_checkpoint(cut / kCheckpointFile);
+  EXPECT_GT(ckpt.state.step, 1);
+  EXPECT_LT(ckpt.state.step, 200);
+  EXPECT_EQ(ckpt.state.step % 3, 0) << "a checkpoint inside an outer step";
+  EXPECT_EQ(ckpt.state.slow_force.size(), ckpt.state.force.size());
+  ASSERT_EQ(run_capsim("run --restart " + cut.string(), err), 0) << slurp(err);
+  const fs::path a = ref / "run.h5", b = cut / "run.h5";
+  for (const char* el : {layout::kPosition, layout::kVelocity, layout::kDensity, layout::kActive})
+    expect_same_bits(last_frame(a, el), last_frame(b, el), std::string("final ") + el);
+  expect_same_bits(raw(a, layout::kBondBreakStep), raw(b, layout::kBondBreakStep), "bond break steps");
+  expect_same_bits(raw(a, std::string(layout::kPosition) + "/value"), raw(b, std::string(layout::kPosition) + "/value"),
+                   "all frames");
+  expect_same_bits(raw(a, std::string(layout::kObservables) + "/plate_force/value"),
+                   raw(b, std::string(layout::kObservables) + "/plate_force/value"), "plate force rows");
+  EXPECT_EQ(slurp(ref / "observables.csv"), slurp(cut / "observables.csv"));
+  const auto ja = nlohmann::json::parse(slurp(ref / "summary.json"));
+  EXPECT_GT(ja["bonds_broken"].get<long>(), 0);  // not a trivial window
+}
+
 TEST(Restart, SaveAndRestoreInMemoryContinueIdentically) {
   // The same property without files: a second Simulation restored from the
   // first one's state after 150 steps goes on in lockstep with it.

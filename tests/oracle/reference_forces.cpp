@@ -232,12 +232,13 @@ Term sph_fluid(const State& s, const std::vector<double>& rho) {
   return t;
 }
 
-Term coupling(const State& s, const std::vector<double>& rho) {
+Term coupling(const State& s, const std::vector<double>& rho, CouplingPart part) {
   const ParticleSystem& p = s.particles;
   const SceneConfig& c = s.config;
   const double h = c.support_radius(), b = tait_b(c);
   const Eq12 rep(c);
-  const bool repel = c.repulsion.epsilon > 0;
+  const bool repel = c.repulsion.epsilon > 0 && part != CouplingPart::Virtual;
+  const bool virtuals = c.coupling.virtual_particles && part != CouplingPart::Contact;
   Term t(p.size());
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.kind[i] != Kind::Fluid || !p.active[i]) continue;
@@ -248,7 +249,7 @@ Term coupling(const State& s, const std::vector<double>& rho) {
       const Vec3 d = p.position[i] - p.position[j];
       const double r_sq = d.squaredNorm();
       const double r = std::sqrt(r_sq);
-      if (c.coupling.virtual_particles && r_sq < h * h) {
+      if (virtuals && r_sq < h * h) {
         // Virtual particle j: F_i = -m_f^2 (P_i/rho_i^2 + Pi_ij) grad_i W, Pi_ij with v_j and rho_j = rho_i.
         // Morris (D69): the virtual particle with the fluid's mass and viscosity and rho_j = rho_i.
         const double pi_ij = c.coupling.no_slip && !morris(c)
@@ -424,6 +425,25 @@ Term all_terms(const State& s, const std::vector<double>& rho) {
   t.add(bonds(s));
   t.add(shell_plate(s));
   t.add(walls(s));
+  t.add(gravity(s));
+  return t;
+}
+
+Term fast_class(const State& s, const std::vector<double>& rho) {
+  Term t(s.particles.size());
+  if (s.particles.fluid.size() > 0) t.add(coupling(s, rho, CouplingPart::Contact));
+  t.add(bonds(s));
+  t.add(shell_plate(s));
+  t.add(walls(s));
+  return t;
+}
+
+Term slow_class(const State& s, const std::vector<double>& rho) {
+  Term t(s.particles.size());
+  if (s.particles.fluid.size() > 0) {
+    t.add(sph_fluid(s, rho));
+    t.add(coupling(s, rho, CouplingPart::Virtual));
+  }
   t.add(gravity(s));
   return t;
 }

@@ -69,13 +69,22 @@ double pressure(const SceneConfig& c, double rho);
 double fluid_internal_energy(const State& s, const std::vector<double>& rho);
 
 Term sph_fluid(const State& s, const std::vector<double>& rho);  // kTermSph (no energy, no stiffness)
-Term coupling(const State& s, const std::vector<double>& rho);   // kTermCoupling
-Term bonds(const State& s);                                      // kTermBonds, intact bonds
-Term shell_plate(const State& s);                                // kTermShellPlate
-Term walls(const State& s);                                      // kTermWalls
-Term gravity(const State& s);                                    // kTermGravity
+// The coupling's two parts (coupling/fluid_solid_coupling.hpp): the Eq. 12 contact (fast class) and
+// the virtual particles (slow class), apart under integrator.respa > 1.
+enum class CouplingPart { Both, Contact, Virtual };
+Term coupling(const State& s, const std::vector<double>& rho,
+              CouplingPart part = CouplingPart::Both);  // kTermCoupling
+Term bonds(const State& s);                             // kTermBonds, intact bonds
+Term shell_plate(const State& s);                       // kTermShellPlate
+Term walls(const State& s);                             // kTermWalls
+Term gravity(const State& s);                           // kTermGravity
 // Every term of the scene, as Simulation::compute_forces(kAllTerms) selects them.
 Term all_terms(const State& s, const std::vector<double>& rho);
+// The parts of one time class (forces/dt_limits.hpp), as integrator.respa > 1 evaluates them apart:
+// fast, the bonds, the coupling's contact, the shell-plate and wall repulsion; slow, the SPH fluid,
+// the coupling's virtual particles and gravity.
+Term fast_class(const State& s, const std::vector<double>& rho);
+Term slow_class(const State& s, const std::vector<double>& rho);
 
 // Bonds that are intact and longer than their breaking length at these positions (break_ratio x r0, or
 // x the mean r0 of their type with shell.break_length = bond_type; never for next-nearest bonds with
