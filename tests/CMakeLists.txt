@@ -20,7 +20,7 @@ set(CAPSIM_SLOW_CASES
     PlateModels.* ForceDrive.* Settling.* DisplacementDrive.PlateMovesAtExactlyTheSetSpeed
     Dynamics.SameInput* Dynamics.UndampedSpring* Dynamics.FilledCapsule* Dynamics.InternalForces*
     HardCases.Stiffest* HardCases.FluidJetting* HardCases.SoundSpeed* HardCases.ThreeTimes* HardCases.PlateAtTen*
-    DesignCommand.RecoversTheYoungsModulusOfAForwardRun CouplingEnergy.*)
+    DesignCommand.RecoversTheYoungsModulusOfAForwardRun CouplingEnergy.* Respa.EnergyError*)
 list(JOIN CAPSIM_SLOW_CASES ":" CAPSIM_SLOW_FILTER)
 gtest_discover_tests(capsim_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-${CAPSIM_SLOW_FILTER}"
                      PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2")

@@ -22,6 +22,7 @@
 // A class's frequency bound is the largest omega^2 its terms report (in term order,
 // std::max), then 2 / omega: the operations of the former single stiffness limit, so
 // the adaptive dt is the same to the last bit.
+#include <array>
 #include <cstdint>
 #include <string>
 #include <utility>
@@ -91,7 +92,7 @@ class DtLimits {
     std::vector<const char*> sources;  // the terms that reported, once each
   };
   std::vector<DtBound> closed_;
-  Frequency frequency_[2];  // by TimeClass
+  std::array<Frequency, 2> frequency_;  // by TimeClass (std::array: a C array's implicit copy names a reserved __i0)
   std::vector<DtBound> integrator_;
   int respa_ = 1;
 };
