@@ -32,7 +32,7 @@ PairRun approaching_pair(double h, double r, double c0, double alpha, double b, 
   s.p.add(Kind::Fluid, Vec3(0, 0, 0), m);
   s.p.add(Kind::Fluid, Vec3(r, 0, 0), m);
   s.finish(h);
-  SphFluid sph({h, 900.0, c0, alpha, b, m}, omp_get_max_threads());
+  SphFluid sph({h, 900.0, c0, alpha, b, m}, test::kThreads);
   const ForceContext ctx{s.p, s.vest, s.lists, s.no_bonds, 0, 0};
   const auto force_on_0 = [&](double speed) {
     s.vest[0] = Vec3(speed, 0, 0);  // i = 0 moves toward j = 1

@@ -42,7 +42,7 @@ BlowUpReport step_until_blow_up(Simulation& sim, int max_steps) {
 }  // namespace
 
 TEST(BlowUpGuard, NanVelocityStopsAtOnceNamingTheParticle) {
-  Simulation sim(test::config_with(test::coarse()));
+  Simulation sim(test::config_with(test::coarse()), test::kThreads);
   for (int k = 0; k < 10; ++k) sim.step();
   const std::uint32_t i = sim.particles().fluid.begin;  // lowest index: flagged first
   sim.particles().velocity[i].x() = std::numeric_limits<double>::quiet_NaN();
@@ -56,7 +56,7 @@ TEST(BlowUpGuard, NanVelocityStopsAtOnceNamingTheParticle) {
 }
 
 TEST(BlowUpGuard, SpeedAboveTheBoundNamesParticleAndTerm) {
-  Simulation sim(test::config_with(test::coarse({"integrator.max_speed=50"})));
+  Simulation sim(test::config_with(test::coarse({"integrator.max_speed=50"})), test::kThreads);
   sim.step();
   const std::uint32_t i = sim.particles().shell.begin + 7;
   sim.particles().velocity[i] = Vec3(60.0, 0.0, 0.0);  // 60 m/s x ~2 ns: far below half a spacing
@@ -65,14 +65,14 @@ TEST(BlowUpGuard, SpeedAboveTheBoundNamesParticleAndTerm) {
   EXPECT_EQ(r.kind, "shell");
   EXPECT_NE(r.cause.find("above integrator.max_speed = 50 m/s"), std::string::npos) << r.message;
   EXPECT_EQ(r.term, "shell bonds");  // a free shell particle is held by its bonds only
-  EXPECT_GT(r.term_force, 0.0);
+  EXPECT_GT(r.term_force, 0.0) << r.message;
 }
 
 TEST(BlowUpGuard, AStepThatOutrunsTheLatticeIsABlowUp) {
   // Fixed dt = 3e-8 s, some 20 x the stiffness limit: the shell explodes in a
   // few steps, before any particle reaches max_speed.
-  Simulation sim(
-      test::config_with(test::coarse({"plates.speed=2", "integrator.timestep=fixed", "integrator.dt=3e-8"})));
+  Simulation sim(test::config_with(test::coarse({"plates.speed=2", "integrator.timestep=fixed", "integrator.dt=3e-8"})),
+                 test::kThreads);
   const BlowUpReport r = step_until_blow_up(sim, 50);
   ASSERT_GE(r.particle, 0);
   EXPECT_NE(r.cause.find("lattice spacings in one step"), std::string::npos) << r.message;
@@ -83,8 +83,9 @@ TEST(BlowUpGuard, AStepThatOutrunsTheLatticeIsABlowUp) {
 TEST(BlowUpGuard, CollapsingAdaptiveStepNamesTheParticleBehindIt) {
   // The central fluid particle at 1 km/s (speed and travel bounds lifted)
   // makes the acoustic limit 0.5 h / (c0 + v) ~ 8.8e-10 s, below dt_min = 1e-9 s.
-  Simulation sim(test::config_with(
-      test::coarse({"integrator.max_speed=1e5", "integrator.max_step_travel=1e3", "integrator.dt_min=1e-9"})));
+  Simulation sim(test::config_with(test::coarse(
+                     {"integrator.max_speed=1e5", "integrator.max_step_travel=1e3", "integrator.dt_min=1e-9"})),
+                 test::kThreads);
   const ParticleSystem& p = sim.particles();
   std::uint32_t i = p.fluid.begin;
   for (auto k = p.fluid.begin; k < p.fluid.end; ++k)

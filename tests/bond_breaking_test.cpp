@@ -1,10 +1,10 @@
 // Bond breakage (particles/bond_network.hpp): exactly past the threshold, for good.
 #include <gtest/gtest.h>
-#include <omp.h>
 
 #include "forces/bond_loop.hpp"
 #include "lsm/harmonic_bond.hpp"
 #include "particles/bond_network.hpp"
+#include "test_support.hpp"
 
 using namespace capsim;
 
@@ -26,10 +26,10 @@ TEST(BondBreaking, ExactlyPastItsOwnThreshold) {
   const double r0 = 1.07e-6, ratio = 1.2;
   TwoParticles s(r0);
   s.p.position[1].x() = ratio * r0 * (1 - 1e-12);
-  EXPECT_EQ(s.bonds.break_overstretched(s.p.position, ratio, 1, 1e-9), 0u);
+  EXPECT_EQ(s.bonds.break_overstretched(s.p.position, ratio, 1, 1e-9, test::kThreads), 0u);
   EXPECT_TRUE(s.bonds.intact(0));
   s.p.position[1].x() = ratio * r0 * (1 + 1e-12);
-  EXPECT_EQ(s.bonds.break_overstretched(s.p.position, ratio, 2, 2e-9), 1u);
+  EXPECT_EQ(s.bonds.break_overstretched(s.p.position, ratio, 2, 2e-9, test::kThreads), 1u);
   EXPECT_FALSE(s.bonds.intact(0));
   EXPECT_EQ(s.bonds.broken_step()[0], 2);
   EXPECT_DOUBLE_EQ(s.bonds.broken_time()[0], 2e-9);
@@ -39,9 +39,9 @@ TEST(BondBreaking, NeverHeals) {
   const double r0 = 1e-6;
   TwoParticles s(r0);
   s.p.position[1].x() = 2 * r0;
-  s.bonds.break_overstretched(s.p.position, 1.2, 5, 5e-9);
+  s.bonds.break_overstretched(s.p.position, 1.2, 5, 5e-9, test::kThreads);
   s.p.position[1].x() = r0;  // back at rest length
-  EXPECT_EQ(s.bonds.break_overstretched(s.p.position, 1.2, 6, 6e-9), 0u);
+  EXPECT_EQ(s.bonds.break_overstretched(s.p.position, 1.2, 6, 6e-9, test::kThreads), 0u);
   EXPECT_FALSE(s.bonds.intact(0));
   EXPECT_EQ(s.bonds.broken_step()[0], 5);  // the record keeps the first break
   EXPECT_EQ(s.bonds.broken_count(), 1u);
@@ -58,7 +58,7 @@ TEST(BondBreaking, ThresholdIsRelativeToEachBondsRestLength) {
   b.add(0, 1, 1e-6);                   // stretched 25 %
   b.add(0, 2, std::sqrt(2.0) * 1e-6);  // length 1.6e-6: stretched 13 %
   b.finalize(p.shell);
-  EXPECT_EQ(b.break_overstretched(p.position, 1.2, 1, 0.0), 1u);
+  EXPECT_EQ(b.break_overstretched(p.position, 1.2, 1, 0.0, test::kThreads), 1u);
   EXPECT_FALSE(b.intact(0));
   EXPECT_TRUE(b.intact(1));
 }
@@ -86,13 +86,13 @@ TEST(BondBreaking, FusedPassMatchesBreakThenForces) {
   const auto forces = [&](ParticleSystem& p, BondNetwork& b, bool fused) {
     std::vector<double> stiff(p.size(), 0.0);
     ForceAccumulator acc;
-    acc.bind(omp_get_max_threads(), p, stiff);
+    acc.bind(test::kThreads, p, stiff);
     const ForceContext ctx{p, v, none, b, 0, 0, fused ? &rule : nullptr};
     std::size_t broke = 0;
     if (fused)
       broke = add_bond_forces(ctx, bond, BondDashpot{}, acc);
     else {
-      broke = b.break_overstretched(p.position, rule.ratio, rule.step, rule.time);
+      broke = b.break_overstretched(p.position, rule.ratio, rule.step, rule.time, test::kThreads);
       EXPECT_EQ(add_bond_forces(ctx, bond, BondDashpot{}, acc), 0u);
     }
     acc.reduce(p);

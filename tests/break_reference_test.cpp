@@ -6,6 +6,8 @@
 
 #include <cmath>
 
+#include "test_support.hpp"
+
 using namespace capsim;
 
 namespace {
@@ -53,7 +55,7 @@ TEST(BreakReference, DefaultKeepsTheBondsOwnRestLength) {
   // No copy: the loop reads the very r0 array, so the default trajectory is unchanged bit for bit.
   EXPECT_EQ(s.bonds.break_reference(), s.bonds.arrays().r0);
   s.stretch(0, kRatio * 0.98 * kDl * (1 + 1e-9));
-  EXPECT_EQ(s.bonds.break_overstretched(s.p.position, kRatio, 1, 1e-9), 1u);
+  EXPECT_EQ(s.bonds.break_overstretched(s.p.position, kRatio, 1, 1e-9, test::kThreads), 1u);
 }
 
 TEST(BreakReference, BondTypeBreaksAtTheTypesMeanLength) {
@@ -67,9 +69,9 @@ TEST(BreakReference, BondTypeBreaksAtTheTypesMeanLength) {
   EXPECT_NEAR(ref[3], 1.42 * kDl, 1e-12 * kDl);
   // Bond 0 at 1.19 dL is past its own 1.2 x 0.98 = 1.176 dL but short of the type's 1.2 dL: intact.
   s.stretch(0, 1.19 * kDl);
-  EXPECT_EQ(s.bonds.break_overstretched(s.p.position, kRatio, 1, 1e-9), 0u);
+  EXPECT_EQ(s.bonds.break_overstretched(s.p.position, kRatio, 1, 1e-9, test::kThreads), 0u);
   s.stretch(0, 1.21 * kDl);
-  EXPECT_EQ(s.bonds.break_overstretched(s.p.position, kRatio, 2, 2e-9), 1u);
+  EXPECT_EQ(s.bonds.break_overstretched(s.p.position, kRatio, 2, 2e-9, test::kThreads), 1u);
   EXPECT_FALSE(s.bonds.intact(0));
 }
 
@@ -78,10 +80,10 @@ TEST(BreakReference, NearestOnlyNeverBreaksNextNearestBonds) {
   apply_break_rule(s.bonds, rule(BreakLength::OwnLength, BreakableBonds::Nearest));
   EXPECT_TRUE(std::isinf(s.bonds.break_reference()[1]));
   s.stretch(1, 10 * kDl);
-  EXPECT_EQ(s.bonds.break_overstretched(s.p.position, kRatio, 1, 1e-9), 0u);
+  EXPECT_EQ(s.bonds.break_overstretched(s.p.position, kRatio, 1, 1e-9, test::kThreads), 0u);
   EXPECT_TRUE(s.bonds.intact(1));
   s.stretch(0, 1.3 * kDl);
-  EXPECT_EQ(s.bonds.break_overstretched(s.p.position, kRatio, 2, 2e-9), 1u);
+  EXPECT_EQ(s.bonds.break_overstretched(s.p.position, kRatio, 2, 2e-9, test::kThreads), 1u);
   EXPECT_FALSE(s.bonds.intact(0));
 }
 

@@ -44,7 +44,8 @@ Drift energy_drift(const std::string& dt) {
   Simulation sim(
       test::config_with({"lattice.spacing=2e-6", "output.frame_interval=1e-5", "output.observable_interval=1e-6",
                          "fluid.sound_speed=1100", "fluid.alpha=0", "shell.break_ratio=10", "plates.speed=2",
-                         "run.end_displacement=0.1", "integrator.timestep=fixed", "integrator.dt=" + dt}));
+                         "run.end_displacement=0.1", "integrator.timestep=fixed", "integrator.dt=" + dt}),
+      test::kThreads);
   Drift d;
   const double e0 = total_energy(sim);
   std::int64_t steps = 0;

@@ -2,7 +2,6 @@
 // against the formula, its coefficient against the critical damping of one
 // bond, and a damped two-particle bond against the analytical oscillator.
 #include <gtest/gtest.h>
-#include <omp.h>
 
 #include <cmath>
 
@@ -32,7 +31,7 @@ struct Dimer {
     bonds.finalize(p.shell);
     vest.assign(2, Vec3::Zero());
     stiffness.assign(2, 0.0);
-    acc.bind(omp_get_max_threads(), p, stiffness);
+    acc.bind(test::kThreads, p, stiffness);
     acc.track_stiffness = acc.track_energy = true;
   }
   void forces(const BondDashpot& dashpot) {
@@ -102,9 +101,9 @@ TEST(BondDashpot, DampedDimerFollowsTheAnalyticalOscillator) {
     double worst = 0;
     bool crossed = false;
     for (int n = 1; n <= 800; ++n) {
-      opening_kick_drift(s.p, 0.5 * dt, dt, s.vest);
+      opening_kick_drift(test::kThreads, s.p, 0.5 * dt, dt, s.vest);
       s.forces(bond);
-      closing_kick(s.p, 0.5 * dt, s.stiffness, 1e300);
+      closing_kick(test::kThreads, s.p, 0.5 * dt, s.stiffness, 1e300);
       const double t = n * dt, u = (s.p.position[1] - s.p.position[0]).norm() - kR0;
       double exact;
       if (zeta < 1) {

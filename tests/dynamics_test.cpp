@@ -13,7 +13,8 @@ using namespace capsim;
 TEST(Dynamics, FilledCapsuleAtRestStaysAtRest) {
   // Plate held 5 um away; 3000 adaptive steps (~9 us). Bounds: the boundary
   // fluid's 2 % density deficit relaxes with speeds far below c0 = 1.1 m/s.
-  Simulation sim(test::config_with(test::coarse({"plates.clearance=5e-6", "plates.speed=1e-6", "run.max_time=10"})));
+  Simulation sim(test::config_with(test::coarse({"plates.clearance=5e-6", "plates.speed=1e-6", "run.max_time=10"})),
+                 test::kThreads);
   double v_max = 0, dev_max = 0;
   for (int k = 0; k < 3000; ++k) {
     sim.step();
@@ -50,7 +51,7 @@ void shake_shell(Simulation& sim, unsigned seed) {
 
 TEST(Dynamics, UndampedSpringNetworkConservesEnergy) {
   // Velocity Verlet on the undamped network: total energy within 1e-3 of its start.
-  Simulation sim(free_shell("shell.break_ratio=10"));
+  Simulation sim(free_shell("shell.break_ratio=10"), test::kThreads);
   shake_shell(sim, 1);
   const double e0 = sim.kinetic_energy() + sim.potential_energy();
   double worst = 0;
@@ -64,7 +65,7 @@ TEST(Dynamics, UndampedSpringNetworkConservesEnergy) {
 
 TEST(Dynamics, SameInputAndThreadsGiveIdenticalResults) {
   auto run = [] {
-    Simulation sim(test::config_with(test::coarse({"plates.speed=2", "shell.break_ratio=1.03"})));
+    Simulation sim(test::config_with(test::coarse({"plates.speed=2", "shell.break_ratio=1.03"})), test::kThreads);
     for (int k = 0; k < 1500; ++k) sim.step();
     return std::make_pair(sim.particles().position, sim.bonds().broken_count());
   };
@@ -78,7 +79,7 @@ TEST(Dynamics, SameInputAndThreadsGiveIdenticalResults) {
 TEST(Dynamics, InternalForcesBalanceThePlates) {
   // Newton's third law for the whole system: the forces on all particles,
   // plate particles included, sum to zero (gravity off).
-  Simulation sim(test::config_with(test::coarse({"plates.speed=1"})));
+  Simulation sim(test::config_with(test::coarse({"plates.speed=1"})), test::kThreads);
   for (int k = 0; k < 2500; ++k) sim.step();
   ASSERT_GT(sim.loads().upper, 0.0);
   Vec3 total = Vec3::Zero();
@@ -87,7 +88,7 @@ TEST(Dynamics, InternalForcesBalanceThePlates) {
 }
 
 TEST(Dynamics, BondDashpotDissipatesAndConservesMomentum) {
-  Simulation sim(free_shell("shell.damping_ratio=0.2"));
+  Simulation sim(free_shell("shell.damping_ratio=0.2"), test::kThreads);
   shake_shell(sim, 4);
   const ParticleSystem& p = sim.particles();
   auto momentum = [&] {

@@ -46,12 +46,12 @@ TEST(QuadricKernel, IntegratesToOneAndVanishesAtSupport) {
 TEST(FluidReadings, QuadricDensityKernelStartsTheBulkAtRestDensity) {
   // The default mass follows the density kernel, so either kernel starts at rho0.
   for (const char* kernel : {"lucy", "quadric"}) {
-    Simulation sim(test::config_with(test::coarse({std::string("fluid.density_kernel=") + kernel})));
+    Simulation sim(test::config_with(test::coarse({std::string("fluid.density_kernel=") + kernel})), test::kThreads);
     EXPECT_NEAR(central_density(sim) / 900.0, 1.0, 1e-12) << kernel;
   }
   const double dl = 1.6e-6, h = 1.1 * dl;
-  const Simulation lucy(test::config_with(test::coarse()));
-  const Simulation quadric(test::config_with(test::coarse({"fluid.density_kernel=quadric"})));
+  const Simulation lucy(test::config_with(test::coarse()), test::kThreads);
+  const Simulation quadric(test::config_with(test::coarse({"fluid.density_kernel=quadric"})), test::kThreads);
   // m = rho0 / sum_j W_j: the self term plus 6 face neighbours inside h = 1.1 dL.
   const double quadric_sum = QuadricKernel(h).value(0) + 6 * QuadricKernel(h).value(dl);
   const double lucy_sum = LucyKernel(h).value(0) + 6 * LucyKernel(h).value(dl);
@@ -61,7 +61,7 @@ TEST(FluidReadings, QuadricDensityKernelStartsTheBulkAtRestDensity) {
 
 TEST(FluidReadings, LiteralParticleMassStartsTheCoreCompressed) {
   // Table 1's 2.7e-15 kg: the bulk density is that mass times the lattice kernel sum.
-  Simulation sim(test::config_with(test::coarse({"fluid.particle_mass=2.7e-15"})));
+  Simulation sim(test::config_with(test::coarse({"fluid.particle_mass=2.7e-15"})), test::kThreads);
   EXPECT_EQ(sim.scene().fluid_particle_mass, 2.7e-15);
   const double expected = 2.7e-15 * lattice_kernel_sum(1.6e-6, 1.1 * 1.6e-6);
   EXPECT_NEAR(central_density(sim), expected, 1e-9 * expected);
@@ -73,8 +73,9 @@ TEST(FluidReadings, WithoutVirtualParticlesSolidsLeaveTheDensityAlone) {
   // neighbours' m W terms exactly when the virtual particles are off. The
   // fluid starts sigma = 1.1 dL from the shell, so h = 2.2 dL (the smoothing-
   // length reading) is needed for solids to be inside the kernel at t = 0.
-  Simulation with(test::config_with(test::coarse({"fluid.support_ratio=2.2"})));
-  Simulation without(test::config_with(test::coarse({"fluid.support_ratio=2.2", "coupling.virtual_particles=false"})));
+  Simulation with(test::config_with(test::coarse({"fluid.support_ratio=2.2"})), test::kThreads);
+  Simulation without(test::config_with(test::coarse({"fluid.support_ratio=2.2", "coupling.virtual_particles=false"})),
+                     test::kThreads);
   const ParticleSystem& p = with.particles();
   const LucyKernel w(with.config().support_radius());
   const double m = with.scene().fluid_particle_mass;

@@ -77,7 +77,8 @@ void expect_completed_and_bounded(const Outcome& o) {
 TEST(HardCases, StiffestMostBrittleShellBreaksWithoutBlowingUp) {
   // kb = 14 N/m, r_max = 1.03 r0 (the grid's corner), coarse, 2 m/s to 50 %.
   Simulation sim(load_scene_file(std::string(CAPSIM_SOURCE_DIR) + "/paper/scenes/grid-kb14-rmax1.03.ini",
-                                 test::coarse({"plates.speed=2", "run.end_displacement=0.5"})));
+                                 test::coarse({"plates.speed=2", "run.end_displacement=0.5"})),
+                 test::kThreads);
   const Outcome o = run_case(sim, 100000);
   expect_completed_and_bounded(o);
   EXPECT_TRUE(o.completed);
@@ -85,7 +86,7 @@ TEST(HardCases, StiffestMostBrittleShellBreaksWithoutBlowingUp) {
 }
 
 TEST(HardCases, PlateAtTenMetresPerSecond) {
-  Simulation sim(load_scene_file(scene_path("plate-10ms"), test::coarse()));
+  Simulation sim(load_scene_file(scene_path("plate-10ms"), test::coarse()), test::kThreads);
   const Outcome o = run_case(sim, 100000);
   expect_completed_and_bounded(o);
   EXPECT_TRUE(o.completed);
@@ -94,7 +95,8 @@ TEST(HardCases, PlateAtTenMetresPerSecond) {
 
 TEST(HardCases, SoundSpeed1100AtItsStabilityLimit) {
   // c0 = 1100 m/s, adaptive dt at safety 1; coarse, 2 m/s to 30 %.
-  Simulation sim(load_scene_file(scene_path("c0-1100"), test::coarse({"plates.speed=2", "run.end_displacement=0.3"})));
+  Simulation sim(load_scene_file(scene_path("c0-1100"), test::coarse({"plates.speed=2", "run.end_displacement=0.3"})),
+                 test::kThreads);
   const Outcome o = run_case(sim, 100000);
   expect_completed_and_bounded(o);
   EXPECT_TRUE(o.completed);
@@ -106,7 +108,7 @@ TEST(HardCases, ThreeTimesThePaperParticleCountStartsStably) {
   // The full 3x resolution (35k capsule particles), its first 150 steps at 2 m/s:
   // the start-up transient and the first contact, no more (CI time).
   const SceneConfig c = load_scene_file(scene_path("fine-3x"), {"plates.speed=2", "run.max_steps=150"});
-  Simulation sim(c);
+  Simulation sim(c, test::kThreads);
   const auto& p = sim.particles();
   EXPECT_NEAR(double(p.fluid.size() + p.shell.size()) / double(kPaperFluidParticles + kPaperShellParticles), 3.0, 0.3);
   const Outcome o = run_case(sim, 150);
@@ -121,7 +123,8 @@ TEST(HardCases, FluidJettingOutLeavesTheDomainAsReleased) {
   // counts as released, and the run never stops for it. The domain is
   // 1.15 R_out here (1.3 in the scene): with the energy-consistent coupling
   // (D8) no coarse fluid particle got past 1.3 R_out by 80 %.
-  Simulation sim(load_scene_file(scene_path("jet-escape"), test::coarse({"plates.speed=2", "run.domain_factor=1.15"})));
+  Simulation sim(load_scene_file(scene_path("jet-escape"), test::coarse({"plates.speed=2", "run.domain_factor=1.15"})),
+                 test::kThreads);
   double mass0 = 0;
   for (auto i = sim.particles().fluid.begin; i < sim.particles().fluid.end; ++i) mass0 += sim.particles().mass[i];
   const Outcome o = run_case(sim, 200000);
@@ -150,7 +153,7 @@ TEST(HardCases, FluidJettingOutLeavesTheDomainAsReleased) {
 }
 
 TEST(HardCases, AbsurdFixedStepStopsWithADiagnostic) {
-  Simulation sim(load_scene_file(scene_path("absurd-dt"), test::coarse()));
+  Simulation sim(load_scene_file(scene_path("absurd-dt"), test::coarse()), test::kThreads);
   const Outcome o = run_case(sim, 1000);
   ASSERT_TRUE(o.blow_up);
   EXPECT_GE(o.blow_up->particle, 0);

@@ -57,7 +57,7 @@ TEST(MorrisViscosity, PairForceIsTheFormulaAlongTheRelativeVelocity) {
     s.p.add(Kind::Fluid, Vec3(0, 0, 0), m);
     s.p.add(Kind::Fluid, Vec3(r, 0, 0), m);
     s.finish(h);
-    SphFluid sph(morris_params(h, m, 1.1), omp_get_max_threads());
+    SphFluid sph(morris_params(h, m, 1.1), test::kThreads);
     FluidForceTerm term(sph);
     for (const Vec3& v : {Vec3(-0.03, 0.05, -0.02), Vec3(0, 0.04, 0)}) {  // approaching and sliding; sliding only
       s.vest = {Vec3::Zero(), Vec3::Zero()};
@@ -87,7 +87,7 @@ TEST(MorrisViscosity, ConservesMomentumAndIgnoresUniformFlow) {
       for (int k = 0; k < 6; ++k)
         s.p.add(Kind::Fluid, Vec3(i * dl + jitter(rng), j * dl + jitter(rng), k * dl + jitter(rng)), m);
   s.finish(h);
-  SphFluid sph(morris_params(h, m), omp_get_max_threads());
+  SphFluid sph(morris_params(h, m), test::kThreads);
   FluidForceTerm term(sph);
   const std::size_t n = s.p.size();
   std::vector<Vec3> v(n);
@@ -127,7 +127,7 @@ TEST(MorrisViscosity, CouplingNoSlipIsTheMorrisForceAgainstTheSolidsVelocity) {
     s.p.add(Kind::Fluid, Vec3(0, 0, 0), m);
     s.p.add(Kind::Shell, Vec3(0, r, 0), 2.7e-15);
     s.finish(h);
-    SphFluid sph(morris_params(h, m, 1.1), omp_get_max_threads());
+    SphFluid sph(morris_params(h, m, 1.1), test::kThreads);
     FluidSolidCoupling term(sph, no_repulsion, no_slip);
     const Vec3 v(0.05, -0.01, 0.02), w(-0.01, 0.0, 0.03);  // m/s, fluid and solid
     s.vest = {w, w};
@@ -189,7 +189,7 @@ double shear_wave_rate(double support_ratio, int ny, double decay_times) {
           s.p.add(Kind::Fluid, x, m);
         }
   s.finish(h, 2 * box.maxCoeff());
-  SphFluid sph(morris_params(h, m), omp_get_max_threads());
+  SphFluid sph(morris_params(h, m), test::kThreads);
   FluidForceTerm term(sph);
   const std::size_t n = s.p.size();
   for (std::uint32_t i = 0; i < real; ++i) s.p.velocity[i] = Vec3(amplitude * std::sin(k * s.p.position[i].y()), 0, 0);

@@ -8,7 +8,6 @@
 #include "neighbor/neighbor_lists.hpp"
 
 #include <gtest/gtest.h>
-#include <omp.h>
 
 #include <algorithm>
 #include <random>
@@ -115,7 +114,7 @@ std::vector<std::string> small_capsule(std::vector<std::string> extra = {}) {
 // The lists of a real scene through its stages: fresh, jittered (kept), moved past half
 // the skin (rebuilt), particles outside the domain (deactivated, then in no list).
 TEST(NeighborLists, CapsuleListsAreTheBruteForcePairsThroughRebuilds) {
-  Simulation sim(test::config_with(small_capsule()));
+  Simulation sim(test::config_with(small_capsule()), test::kThreads);
   const Cutoffs c = cutoffs_of(sim.config());
   ParticleSystem& p = sim.particles();
   expect_lists_exact(sim.neighbors(), p, c, "fresh");
@@ -151,7 +150,8 @@ TEST(NeighborLists, CapsuleListsAreTheBruteForcePairsThroughRebuilds) {
 // shell-plate pair within sigma is listed, and rebuilds happen.
 TEST(NeighborLists, ZBandSkipKeepsUpWithTheMovingPlate) {
   Simulation sim(test::config_with(small_capsule({"fluid.enabled=false", "plates.speed=5", "plates.clearance=0.5e-6",
-                                                  "integrator.timestep=fixed", "integrator.dt=2e-9"})));
+                                                  "integrator.timestep=fixed", "integrator.dt=2e-9"})),
+                 test::kThreads);
   const Cutoffs c = cutoffs_of(sim.config());
   const ParticleSystem& p = sim.particles();
   // The skip is in effect: the middle of the shell has empty shell-plate rows.
@@ -184,7 +184,7 @@ struct Cloud {
   ParticleSystem p;
   NeighborLists lists;
   Cutoffs c{1.1e-6, 1.3e-6, 0.9e-6, 0.4e-6};
-  explicit Cloud(unsigned seed) {
+  explicit Cloud(unsigned seed, int threads = test::kThreads) {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> u(-5e-6, 5e-6);
     const int counts[] = {300, 200, 60, 60};
@@ -205,7 +205,7 @@ struct Cloud {
     plan.skin = c.skin;
     plan.domain_lo = Vec3::Constant(-6e-6);
     plan.domain_hi = Vec3::Constant(6e-6);
-    lists.configure(plan, p);
+    lists.configure(plan, p, threads);
     lists.build(p);
   }
 };
@@ -257,8 +257,8 @@ TEST(NeighborLists, DriftPassMakesTheSameRebuildTestAsTheLists) {
       std::vector<Vec3> v_est;
       std::vector<double> stiffness(s.p.size(), 1.0);
       std::fill(s.p.force.begin(), s.p.force.end(), Vec3(0, 0, 1e-30));  // too small to move anything
-      const bool moved =
-          opening_kick_drift(s.p, 0.5 * dt, dt, v_est, {&s.lists.reference(), s.lists.rebuild_limit_sq(), &stiffness});
+      const bool moved = opening_kick_drift(test::kThreads, s.p, 0.5 * dt, dt, v_est,
+                                            {&s.lists.reference(), s.lists.rebuild_limit_sq(), &stiffness});
       EXPECT_EQ(moved, travel > 0.5) << kind_name(k) << " " << travel;
       EXPECT_EQ(moved, s.lists.needs_rebuild(s.p)) << kind_name(k) << " " << travel;
       for (std::uint32_t j = 0; j < s.p.size(); ++j) {
@@ -271,7 +271,8 @@ TEST(NeighborLists, DriftPassMakesTheSameRebuildTestAsTheLists) {
   const std::uint32_t i = s.p.upper_plate.begin + 9;
   s.p.position[i] += 0.501 * s.c.skin * Vec3(0, 0, -1);
   std::vector<Vec3> v_est;
-  EXPECT_FALSE(opening_kick_drift(s.p, 0.0, 0.0, v_est, {&s.lists.reference(), s.lists.rebuild_limit_sq()}))
+  EXPECT_FALSE(
+      opening_kick_drift(test::kThreads, s.p, 0.0, 0.0, v_est, {&s.lists.reference(), s.lists.rebuild_limit_sq()}))
       << "the drift pass does not test the plates";
   EXPECT_TRUE(s.lists.needs_rebuild(s.p, {s.p.lower_plate, s.p.upper_plate}));
   EXPECT_FALSE(s.lists.needs_rebuild(s.p, {s.p.fluid, s.p.shell}));
@@ -280,13 +281,11 @@ TEST(NeighborLists, DriftPassMakesTheSameRebuildTestAsTheLists) {
 TEST(NeighborLists, SameListsAtOneAndTwoThreads) {
   std::vector<std::vector<std::uint32_t>> rows[2];
   for (int t : {1, 2}) {
-    omp_set_num_threads(t);
-    Cloud s(23);
+    Cloud s(23, t);
     for (const PairList* l : {&s.lists.fluid_fluid(), &s.lists.fluid_solid(), &s.lists.shell_plate()}) {
       rows[t - 1].push_back(l->offset);
       rows[t - 1].push_back(l->neighbor);
     }
   }
-  omp_set_num_threads(2);
   EXPECT_EQ(rows[0], rows[1]);
 }

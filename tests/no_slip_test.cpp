@@ -4,7 +4,6 @@
 // for separating or co-moving pairs and with coupling.no_slip = false; the only difference
 // between no-slip and free slip; and the plates' particles carrying the plate velocity.
 #include <gtest/gtest.h>
-#include <omp.h>
 
 #include <cmath>
 
@@ -28,7 +27,7 @@ struct Interface {
   }
   // Fluid force of the coupling term (Eq. 12 off: epsilon = 0).
   Vec3 force(bool no_slip, double rho, double pressure) {
-    SphFluid sph({kH, kRho0, kC0, kAlpha, kB, kMf}, omp_get_max_threads());
+    SphFluid sph({kH, kRho0, kC0, kAlpha, kB, kMf}, test::kThreads);
     const RepulsivePair off(0.0, 1.1e-6, 12, 6);
     FluidSolidCoupling coupling(sph, off, no_slip);
     s.p.density[0] = rho;
@@ -103,7 +102,8 @@ TEST(NoSlip, IsTheOnlyDifferenceFromFreeSlip) {
 TEST(NoSlip, PlateParticlesCarryThePlateVelocity) {
   Simulation sim(test::config_with({"lattice.spacing=1e-6", "capsule.outer_diameter=12e-6",
                                     "capsule.inner_diameter=8e-6", "plates.width=16e-6", "plates.speed=0.25",
-                                    "output.frame_interval=1e-5", "output.observable_interval=1e-6"}));
+                                    "output.frame_interval=1e-5", "output.observable_interval=1e-6"}),
+                 test::kThreads);
   sim.step();
   const ParticleSystem& p = sim.particles();
   for (auto i = p.upper_plate.begin; i < p.upper_plate.end; ++i)

@@ -24,7 +24,6 @@
 // the oracle's scale of a kernel pair carries that factor
 // (oracle/reference_forces.cpp, edge_conditioning).
 #include <gtest/gtest.h>
-#include <omp.h>
 
 #include <cmath>
 #include <random>
@@ -294,8 +293,7 @@ struct Run {
 };
 
 Run run_stages(const SceneConfig& config, int threads, bool check_oracle) {
-  omp_set_num_threads(threads);
-  Simulation sim(config);
+  Simulation sim(config, threads);
   const ParticleSystem& p = sim.particles();
   const double dl = config.lattice.spacing;
   const double half_skin = 0.5 * config.integrator.skin_ratio * dl;
@@ -383,7 +381,6 @@ Run run_stages(const SceneConfig& config, int threads, bool check_oracle) {
     }
   }
   record("particles left the domain");
-  omp_set_num_threads(2);
   return run;
 }
 

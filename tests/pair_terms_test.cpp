@@ -159,7 +159,7 @@ TEST(SphFluid, PressureForceIsMinusGradientOfInternalEnergy) {
   const double dl = 1e-6, h = 1.6 * dl;
   test::ManualSystem s = cluster(7, dl, 12, 0);
   s.finish(h);
-  SphFluid sph({h, 900.0, 5.0, 0.0, 0.01, 1e-15}, omp_get_max_threads());
+  SphFluid sph({h, 900.0, 5.0, 0.0, 0.01, 1e-15}, test::kThreads);
   ForceContext ctx{s.p, s.vest, s.lists, s.no_bonds, 0, 0};
   s.zero();
   sph.compute_density(ctx);
@@ -195,7 +195,7 @@ TEST(SphFluid, ViscosityConservesMomentumAndDamps) {
   // pressures; the force pass reads the density pass's P / rho^2, so the pressure cannot
   // be edited in between).
   auto forces = [&](double alpha) {
-    SphFluid sph({h, 900.0, 1.0, alpha, 0.01, 1e-15}, omp_get_max_threads());
+    SphFluid sph({h, 900.0, 1.0, alpha, 0.01, 1e-15}, test::kThreads);
     s.zero();
     sph.compute_density(ctx);
     FluidForceTerm term(sph);
@@ -224,7 +224,7 @@ TEST(FluidSolidCoupling, NewtonsThirdLawAcrossTheInterface) {
   std::mt19937 rng(2);
   std::normal_distribution<double> g(0.0, 0.1);
   for (auto& v : s.vest) v = Vec3(g(rng), g(rng), g(rng));
-  SphFluid sph({h, 900.0, 5.0, 3.0, 0.01, 1e-15}, omp_get_max_threads());
+  SphFluid sph({h, 900.0, 5.0, 3.0, 0.01, 1e-15}, test::kThreads);
   const RepulsivePair rep(5e-15, 1.1 * dl, 12, 6);
   FluidSolidCoupling coupling(sph, rep, true);
   ForceContext ctx{s.p, s.vest, s.lists, s.no_bonds, 0, 0};

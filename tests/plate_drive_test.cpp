@@ -133,7 +133,8 @@ TEST(PlateDrive, ForceDrivenPlateOfASimulationFollowsTheRamp) {
       test::config_with({"lattice.spacing=1e-6", "capsule.outer_diameter=12e-6", "capsule.inner_diameter=8e-6",
                          "plates.width=16e-6", "fluid.enabled=false", "plates.drive=force", "plates.force_rate=10",
                          "plates.mass=1e-12", "plates.damping_time=0", "plates.clearance=20e-6",
-                         "output.frame_interval=1e-5", "output.observable_interval=1e-6"}));
+                         "output.frame_interval=1e-5", "output.observable_interval=1e-6"}),
+      test::kThreads);
   const double z0 = sim.upper_plate().z(), b = 10.0 / 1e-12;
   double dt3 = 0;
   for (int n = 0; n < 300; ++n) {

@@ -9,7 +9,7 @@
 using namespace capsim;
 
 TEST(DisplacementDrive, PlateMovesAtExactlyTheSetSpeed) {
-  Simulation sim(test::config_with(test::coarse({"fluid.enabled=false", "plates.speed=0.37"})));
+  Simulation sim(test::config_with(test::coarse({"fluid.enabled=false", "plates.speed=0.37"})), test::kThreads);
   const double z0 = sim.upper_plate().z();
   for (int k = 0; k < 300; ++k) {
     sim.step();
@@ -20,7 +20,7 @@ TEST(DisplacementDrive, PlateMovesAtExactlyTheSetSpeed) {
 }
 
 TEST(DisplacementDrive, PlateParticlesMoveRigidlyWithThePlate) {
-  Simulation sim(test::config_with(test::coarse({"fluid.enabled=false", "plates.layers=2"})));
+  Simulation sim(test::config_with(test::coarse({"fluid.enabled=false", "plates.layers=2"})), test::kThreads);
   const ParticleSystem& p = sim.particles();
   const std::vector<Vec3> start(p.position.begin(), p.position.end());
   for (int k = 0; k < 50; ++k) sim.step();
@@ -38,9 +38,10 @@ TEST(ForceDrive, PlateReachesForceBalanceWithTheCapsule) {
   // holds. The damped plate must come to rest where the capsule's load
   // balances it: mean load over the last 10 us within 2 % of 20 uN.
   const double target = 2e-5;
-  Simulation sim(test::config_with(
-      test::coarse({"fluid.enabled=false", "plates.model=wall", "plates.drive=force", "plates.force_rate=2",
-                    "plates.max_force=2e-5", "plates.mass=1e-12", "plates.damping_time=2e-6"})));
+  Simulation sim(test::config_with(test::coarse({"fluid.enabled=false", "plates.model=wall", "plates.drive=force",
+                                                 "plates.force_rate=2", "plates.max_force=2e-5", "plates.mass=1e-12",
+                                                 "plates.damping_time=2e-6"})),
+                 test::kThreads);
   double sum = 0;
   int n = 0;
   while (sim.time() < 8e-5) {
@@ -61,8 +62,9 @@ constexpr double kSample = 0.0025;  // displacement between samples (fraction of
 
 // Force at fixed displacements of a coarse empty-shell compression to 30 %.
 std::vector<double> curve(const std::string& model) {
-  Simulation sim(test::config_with(
-      test::coarse({"fluid.enabled=false", "plates.model=" + model, "plates.speed=0.1", "run.end_displacement=0.3"})));
+  Simulation sim(test::config_with(test::coarse(
+                     {"fluid.enabled=false", "plates.model=" + model, "plates.speed=0.1", "run.end_displacement=0.3"})),
+                 test::kThreads);
   std::vector<double> f;
   while (sim.stop_reason().empty()) {
     sim.step();
@@ -112,7 +114,8 @@ TEST(PlateModels, ParticlePlatesAndAnalyticWallsGiveTheSameCurve) {
 
 TEST(Settling, GravityActsAndThePlateWaitsUntilTheStageEnds) {
   // A strong gravity (1e6 m/s^2) so that 5 us of settling moves the fluid visibly.
-  Simulation sim(test::config_with(test::coarse({"settle.gravity=1e6", "settle.duration=5e-6", "plates.speed=1"})));
+  Simulation sim(test::config_with(test::coarse({"settle.gravity=1e6", "settle.duration=5e-6", "plates.speed=1"})),
+                 test::kThreads);
   const ParticleSystem& p = sim.particles();
   auto fluid_z = [&] {
     double z = 0;

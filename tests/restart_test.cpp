@@ -112,9 +112,9 @@ TEST(Restart, SaveAndRestoreInMemoryContinueIdentically) {
   // The same property without files: a second Simulation restored from the
   // first one's state after 150 steps goes on in lockstep with it.
   const SceneConfig c = test::config_with(test::coarse({"plates.speed=4", "shell.break_ratio=1.03"}));
-  Simulation a(c);
+  Simulation a(c, test::kThreads);
   for (int k = 0; k < 150; ++k) a.step();
-  Simulation b(c);
+  Simulation b(c, test::kThreads);
   b.restore(a.save_state());
   for (int k = 0; k < 150; ++k) {
     a.step();

@@ -43,7 +43,7 @@ TEST(Scene, ShellSitesLieInTheShellAndBondsAreNearestAndNextNearest) {
 }
 
 TEST(Scene, FluidStartsForceFreeAtRestDensity) {
-  Simulation sim(test::config_with(test::coarse()));
+  Simulation sim(test::config_with(test::coarse()), test::kThreads);
   const ParticleSystem& p = sim.particles();
   double f_max = 0, dev_max = 0;
   for (auto i = p.fluid.begin; i < p.fluid.end; ++i) {
@@ -59,16 +59,16 @@ TEST(Scene, FluidStartsForceFreeAtRestDensity) {
 }
 
 TEST(Scene, EmptyShellHasNoSphWork) {
-  Simulation sim(test::config_with(test::coarse({"fluid.enabled=false"})));
+  Simulation sim(test::config_with(test::coarse({"fluid.enabled=false"})), test::kThreads);
   EXPECT_EQ(sim.particles().fluid.size(), 0u);
   EXPECT_FALSE(sim.neighbors().fluid_fluid().enabled);
   EXPECT_FALSE(sim.neighbors().fluid_solid().enabled);
   EXPECT_FALSE(sim.has_fluid_solver());
-  EXPECT_TRUE(Simulation(test::config_with(test::coarse())).has_fluid_solver());
+  EXPECT_TRUE(Simulation(test::config_with(test::coarse()), test::kThreads).has_fluid_solver());
 }
 
 TEST(Scene, AnalyticWallsBuildNoPlateParticlesOrPairs) {
-  Simulation sim(test::config_with(test::coarse({"plates.model=wall"})));
+  Simulation sim(test::config_with(test::coarse({"plates.model=wall"})), test::kThreads);
   EXPECT_EQ(sim.particles().lower_plate.size() + sim.particles().upper_plate.size(), 0u);
   EXPECT_FALSE(sim.neighbors().shell_plate().enabled);
 }
@@ -85,7 +85,7 @@ TEST(Scene, FluidBoxIsAFullCubeOfFluidBetweenThePlates) {
   EXPECT_DOUBLE_EQ(s.plates.upper_z, 5e-6 + c.sigma());
   EXPECT_DOUBLE_EQ(s.capsule_height, 1e-5);
   // The centre particle has a full lattice neighbourhood: it starts at rho0.
-  Simulation sim(c);
+  Simulation sim(c, test::kThreads);
   const auto centre = s.particles.fluid.begin + (11u * 11u * 11u) / 2;
   EXPECT_NEAR(sim.particles().density[centre] / c.fluid.rest_density, 1.0, 1e-12);
 }

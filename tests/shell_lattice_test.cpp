@@ -198,7 +198,7 @@ double block_youngs_modulus(int n, double a, double kb, double strain, double* r
   const std::vector<Vec3> v(p.size(), Vec3::Zero());
   NeighborLists none;
   ForceAccumulator acc;
-  acc.bind(omp_get_max_threads(), p, stiff);
+  acc.bind(test::kThreads, p, stiff);
   const ForceContext ctx{p, v, none, bonds, 0, 0};
   add_bond_forces(ctx, HarmonicBond{kb}, BondDashpot{}, acc);
   acc.reduce(p);
@@ -260,7 +260,7 @@ TEST(ShellLattice, PlaneWaveSpeedsAreTheLatticeSoundSpeeds) {
     std::fill(s.particles.force.begin(), s.particles.force.end(), Vec3::Zero());
     std::vector<double> stiff(s.particles.size(), 0.0);
     ForceAccumulator acc;
-    acc.bind(omp_get_max_threads(), s.particles, stiff);
+    acc.bind(test::kThreads, s.particles, stiff);
     const ForceContext ctx{s.particles, v, none, s.bonds, 0, 0};
     add_bond_forces(ctx, HarmonicBond{kb}, BondDashpot{}, acc);
     acc.reduce(s.particles);

@@ -170,7 +170,7 @@ TEST(SphereQuadShell, FluidKeepsItsGapFromTheShell) {
 // As Scene.FluidStartsForceFreeAtRestDensity for the cubic shell: no bond
 // stretched, no repulsion, the fluid at its rest density but for the boundary deficit.
 TEST(SphereQuadShell, StartsForceFreeAtRestDensity) {
-  Simulation sim(test::config_with(sphere_quad()));
+  Simulation sim(test::config_with(sphere_quad()), test::kThreads);
   const ParticleSystem& p = sim.particles();
   double dev_max = 0;
   for (auto i = p.fluid.begin; i < p.fluid.end; ++i) dev_max = std::max(dev_max, std::abs(p.density[i] / 900.0 - 1));
@@ -193,7 +193,7 @@ TEST(SphereQuadShell, BondForcesObeyNewtonsThirdLaw) {
   const std::vector<Vec3> v(p.size(), Vec3::Zero());
   NeighborLists none;
   ForceAccumulator acc;
-  acc.bind(omp_get_max_threads(), p, stiff);
+  acc.bind(test::kThreads, p, stiff);
   const ForceContext ctx{p, v, none, s.bonds, 0, 0};
   add_bond_forces(ctx, HarmonicBond{4.67}, BondDashpot{}, acc);
   acc.reduce(p);
@@ -241,7 +241,7 @@ TEST(SphereQuadShell, ParticlePlatesStartAtContact) {
     EXPECT_LT(upper, c.sigma() * (1 + 1e-9)) << dl;
     // The displacement counts from this gap: zero at the start, the plates' travel from contact on.
     EXPECT_LT(s.plates.contact_reach, 2 * c.sigma()) << dl;
-    Simulation sim(c);
+    Simulation sim(c, test::kThreads);
     EXPECT_NEAR(sim.displacement(), 0.0, 1e-12) << dl;
     EXPECT_NEAR(sim.contact_gap(), s.plates.upper_z - s.plates.lower_z, 1e-12 * sim.contact_gap()) << dl;
     std::printf("[ plates   ] %s: n = %d, closest pairs sigma x (1 + %.2g) below, (1 + %.2g) above\n", dl,

@@ -1,7 +1,5 @@
 #pragma once
 // Shared helpers for the test suites: small scenes, hand-built particle sets.
-#include <omp.h>
-
 #include <string>
 #include <vector>
 
@@ -13,6 +11,10 @@
 #include "particles/particle_system.hpp"
 
 namespace capsim::test {
+
+// The thread count of the suites' simulations and passes, given explicitly as capsim's commands
+// give theirs (2: both the thread-0 buffers and a reduction over a second one are exercised).
+inline constexpr int kThreads = 2;
 
 // A scene from built-in defaults plus overrides ("section.key=value").
 inline SceneConfig config_with(const std::vector<std::string>& overrides) {
@@ -45,10 +47,10 @@ struct ManualSystem {
     plan.skin = 0.1 * cutoff;
     plan.domain_lo = Vec3::Constant(-box);
     plan.domain_hi = Vec3::Constant(box);
-    lists.configure(plan, p);
+    lists.configure(plan, p, kThreads);
     lists.build(p);
     stiffness.assign(p.size(), 0.0);
-    acc.bind(omp_get_max_threads(), p, stiffness);
+    acc.bind(kThreads, p, stiffness);
     acc.track_stiffness = true;
     vest = p.velocity;
   }

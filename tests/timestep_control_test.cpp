@@ -101,8 +101,9 @@ std::vector<std::string> small_shell(std::vector<std::string> extra) {
 // 6 + 12 bonds has S = 18 x 2 kb, so omega^2 = 2 S / m and dt = 2 / omega.
 TEST(StabilityLimits, SpringNetworkAtRest) {
   const double kb = 2.0, m = 1.5e-15;
-  Simulation sim(test::config_with(small_shell(
-      {"repulsion.epsilon=1e-30", "shell.spring_constant=2.0", "shell.particle_mass=1.5e-15", "integrator.dt_max=1"})));
+  Simulation sim(test::config_with(small_shell({"repulsion.epsilon=1e-30", "shell.spring_constant=2.0",
+                                                "shell.particle_mass=1.5e-15", "integrator.dt_max=1"})),
+                 test::kThreads);
   const std::vector<std::int32_t> bonds = sim.bonds().intact_per_particle(sim.particles().size());
   ASSERT_EQ(*std::max_element(bonds.begin(), bonds.end()), 18);    // some particle is fully bonded
   const double expected = 2.0 / std::sqrt(2.0 * 18 * 2 * kb / m);  // 4.564e-9 s
@@ -128,7 +129,7 @@ TEST(StabilityLimits, SpringNetworkAtRest) {
 
 // The force limit sqrt(dL / a_max) of a deformed shell, a_max from the oracle's forces.
 TEST(StabilityLimits, ForceLimitFromTheLargestAcceleration) {
-  Simulation sim(test::config_with(small_shell({"repulsion.epsilon=1e-30"})));
+  Simulation sim(test::config_with(small_shell({"repulsion.epsilon=1e-30"})), test::kThreads);
   ParticleSystem& p = sim.particles();
   const std::uint32_t i = p.shell.begin + 100;
   p.position[i] += Vec3(0.05e-6, -0.02e-6, 0.01e-6);
@@ -163,7 +164,7 @@ std::vector<std::string> fluid_cube(std::vector<std::string> extra) {
 
 TEST(StabilityLimits, AcousticAndViscousOfAFluidAtRest) {
   const double h = 1.1e-6, c0 = 1.1, rho0 = 900, mu = 1e-3;
-  Simulation sim(test::config_with(fluid_cube({})));
+  Simulation sim(test::config_with(fluid_cube({})), test::kThreads);
   DtLimits l = sim.stability_limits();
   EXPECT_NEAR(l.of("acoustic CFL"), h / c0, 1e-12 * h / c0);  // bulk at rho0: c = c0, at rest
   // alpha = 8 nu / (h c0) (Eq. 5) stands for nu = mu / rho0: h^2 / (8 nu) = 1.361e-7 s.
@@ -188,7 +189,7 @@ TEST(StabilityLimits, AcousticLimitUsesTheSoundSpeedOfTheDensestFluid) {
   const double m = 1.1 * rho0 / (lucy_w(0, h) + 6 * lucy_w(1e-6, h));
   char mass[64];
   std::snprintf(mass, sizeof mass, "fluid.particle_mass=%.17g", m);
-  Simulation sim(test::config_with(fluid_cube({mass, "fluid.alpha=2"})));
+  Simulation sim(test::config_with(fluid_cube({mass, "fluid.alpha=2"})), test::kThreads);
   const DtLimits l = sim.stability_limits();
   EXPECT_NEAR(l.of("acoustic CFL"), h / (c0 * std::pow(1.1, 3)), 1e-12 * h / c0);
   // An explicit alpha: nu = alpha h c0 / 8, so h^2 / (8 nu) = h / (alpha c0).
@@ -197,7 +198,7 @@ TEST(StabilityLimits, AcousticLimitUsesTheSoundSpeedOfTheDensestFluid) {
 
 // alpha = 0: no viscosity, no viscous bound (the acoustic one stays).
 TEST(StabilityLimits, NoViscousBoundWithoutViscosity) {
-  Simulation sim(test::config_with(fluid_cube({"fluid.alpha=0"})));
+  Simulation sim(test::config_with(fluid_cube({"fluid.alpha=0"})), test::kThreads);
   const DtLimits l = sim.stability_limits();
   EXPECT_EQ(l.of("viscous diffusion"), kNoDtLimit);
   EXPECT_NEAR(l.of("acoustic CFL"), 1.1e-6 / 1.1, 1e-12);
@@ -209,7 +210,8 @@ TEST(StabilityLimits, NoViscousBoundWithoutViscosity) {
 // Particle plates and walls alike.
 TEST(StabilityLimits, ForceDrivenPlateBoundsTheFastClassByItsContactFrequency) {
   for (const char* model : {"plates.model=particles", "plates.model=wall"}) {
-    Simulation sim(test::config_with(small_shell({"plates.drive=force", "plates.force_rate=1e3", model})));
+    Simulation sim(test::config_with(small_shell({"plates.drive=force", "plates.force_rate=1e3", model})),
+                   test::kThreads);
     for (int k = 0; k < 2000 && sim.loads().upper_stiffness <= 0; ++k) sim.step();
     const double k_plate = sim.loads().upper_stiffness, m_plate = sim.config().plates.mass;
     ASSERT_GT(k_plate, 0.0) << model;
@@ -232,7 +234,7 @@ TEST(StabilityLimits, ForceDrivenPlateBoundsTheFastClassByItsContactFrequency) {
       if (std::string(b.what) == "stiffness") sources = b.source;
     EXPECT_NE(sources.find("upper plate"), std::string::npos) << model << ": " << sources;
   }
-  Simulation at_speed(test::config_with(small_shell({})));
+  Simulation at_speed(test::config_with(small_shell({})), test::kThreads);
   for (const DtBound& b : at_speed.stability_limits().bounds())
     EXPECT_EQ(b.source.find("upper plate"), std::string::npos) << b.source;
 }
@@ -246,7 +248,7 @@ TEST(StabilityLimits, EachTermStatesItsTimeClass) {
       {"wall repulsion", TimeClass::Fast},       {"gravity", TimeClass::Slow}};
   std::set<std::string> seen;
   for (const char* plates : {"plates.model=particles", "plates.model=wall"}) {
-    Simulation sim(test::config_with(test::coarse({plates, "settle.gravity=9.81"})));
+    Simulation sim(test::config_with(test::coarse({plates, "settle.gravity=9.81"})), test::kThreads);
     for (const auto& term : sim.terms()) {
       ASSERT_TRUE(expected.count(term->name())) << term->name();
       EXPECT_EQ(term->time_class(), expected.at(term->name())) << term->name();

@@ -57,9 +57,9 @@ struct Measurement {
   long neighbor_builds = 0;
 };
 
-Measurement measure(const BenchScene& s, long warmup, long steps) {
+Measurement measure(const BenchScene& s, int threads, long warmup, long steps) {
   const SceneConfig c = load_scene_file(s.file, s.overrides);
-  Simulation sim(c);
+  Simulation sim(c, threads);
   for (long k = 0; k < warmup; ++k) sim.step();
   sim.times() = StageTimes{};
   const long builds_before = sim.neighbors().builds();
@@ -160,13 +160,12 @@ int bench_main(int argc, char** argv) {
   if (!json)
     std::printf("capsim %s bench: %ld steps after %ld warm-up, median of %d; flags: %s; OpenMP wait: %s\n", kVersion,
                 steps, warmup, repeats, CAPSIM_CXX_FLAGS, omp_wait_setting().c_str());
-  omp_set_dynamic(0);
-  std::string lines;  // -o FILE: the JSON objects, written at the end
+  omp_set_dynamic(0);  // teams of exactly the count each Simulation asks for
+  std::string lines;   // -o FILE: the JSON objects, written at the end
   for (const auto& s : scenes)
     for (int t : thread_counts) {
-      omp_set_num_threads(t);
       std::vector<Measurement> runs;
-      for (int r = 0; r < repeats; ++r) runs.push_back(measure(s, warmup, steps));
+      for (int r = 0; r < repeats; ++r) runs.push_back(measure(s, t, warmup, steps));
       nlohmann::json j = summarize(s, t, runs);
       j["build_flags"] = CAPSIM_CXX_FLAGS;
       j["capsim_version"] = kVersion;

@@ -91,7 +91,7 @@ std::size_t add_bond_forces(const ForceContext& ctx, const Law& law, const BondD
   const BondBreakRule* rule = ctx.breaking;
   OrderedSum energy;
   std::size_t broke = 0;
-#pragma omp parallel reduction(+ : broke)
+#pragma omp parallel num_threads(acc.threads()) reduction(+ : broke)
   {
     const int t = ForceAccumulator::thread();
     const ThreadArrays a{ctx.particles.position.data(), ctx.velocity_estimate.data(), bonds.arrays(),

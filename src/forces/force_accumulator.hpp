@@ -1,7 +1,8 @@
 #pragma once
 // Where every force term adds its contributions: per-thread force and
 // stiffness buffers (thread 0's are the particle arrays themselves), summed in
-// thread order into the particle arrays.
+// thread order into the particle arrays. The thread count bound here is the
+// team of every parallel region that adds to them (`num_threads(threads())`).
 #include <omp.h>
 
 #include <initializer_list>
@@ -25,6 +26,7 @@ struct ForceAccumulator {
     force.bind(threads, p.force, Vec3::Zero());
     stiffness.bind(threads, stiff, 0.0);
   }
+  int threads() const { return force.threads(); }
   static int thread() { return omp_get_thread_num(); }
 
   // Zeroes p.force and `stiff` (the bound destinations) of the particles of `blocks` before
@@ -32,10 +34,10 @@ struct ForceAccumulator {
   // same way, so each thread zeroes the lines its own passes then write (the serial fill it
   // replaces was 1.5 % of the instructions, all on one core). The drift pass zeroes the free
   // particles' own (integrate/).
-  static void clear(ParticleSystem& p, std::vector<double>& stiff, std::initializer_list<IndexRange> blocks) {
+  void clear(ParticleSystem& p, std::vector<double>& stiff, std::initializer_list<IndexRange> blocks) const {
     Vec3* const f = p.force.data();
     double* const k = stiff.data();
-#pragma omp parallel
+#pragma omp parallel num_threads(threads())
     for_each_in_blocks(blocks, [=](std::uint32_t i) {
       f[i] = Vec3::Zero();
       k[i] = 0.0;
@@ -58,7 +60,7 @@ struct ForceAccumulator {
     }
     Vec3* const* const fp = f.data();
     double* const* const kp = k.data();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) num_threads(threads)
     for (std::int64_t i = 0; i < n; ++i)
       for (int t = 1; t < threads; ++t) {
         fp[0][i] += fp[t][i];

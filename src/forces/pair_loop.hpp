@@ -99,7 +99,7 @@ void add_pair_forces(const ParticleSystem& p, const PairList& list, IndexRange o
   const bool stiffness = Eval::kStiffness && acc.track_stiffness;
   const bool energy = Eval::kEnergy && acc.track_energy;
   OrderedSum energy_sum;
-#pragma omp parallel
+#pragma omp parallel num_threads(acc.threads())
   {
     const int t = ForceAccumulator::thread();
     const ThreadArrays a{p.position.data(), p.active.data(),        list.offset.data(),        list.neighbor.data(),

@@ -9,7 +9,7 @@ namespace capsim {
 namespace {
 
 // Shared body of closing_kick and scan_state; `kick` is 0 for a pure scan.
-KickScan kick_and_scan(ParticleSystem& p, double half_dt, bool kick, const std::vector<double>& stiffness,
+KickScan kick_and_scan(int threads, ParticleSystem& p, double half_dt, bool kick, const std::vector<double>& stiffness,
                        double speed_limit_sq) {
   double v_sq = 0, a_sq = 0, omega_sq = 0, rho = 0;
   // "None" is the largest index: an OpenMP min reduction starts each thread's copy there.
@@ -21,7 +21,7 @@ KickScan kick_and_scan(ParticleSystem& p, double half_dt, bool kick, const std::
   const double *const mass = p.mass.data(), *const density = p.density.data(), *const stiff = stiffness.data();
   const std::uint8_t* const active = p.active.data();
   const Kind* const kind = p.kind.data();
-#pragma omp parallel reduction(max : v_sq, a_sq, omega_sq, rho) reduction(min : bad)
+#pragma omp parallel num_threads(threads) reduction(max : v_sq, a_sq, omega_sq, rho) reduction(min : bad)
   for_each_in_blocks({p.fluid, p.shell}, [=, &v_sq, &a_sq, &omega_sq, &rho, &bad](std::uint32_t i) {
     if (!active[i]) return;
     const double m = mass[i];
@@ -38,7 +38,7 @@ KickScan kick_and_scan(ParticleSystem& p, double half_dt, bool kick, const std::
 
 }  // namespace
 
-bool opening_kick_drift(ParticleSystem& p, double half_dt, double dt, std::vector<Vec3>& v_est,
+bool opening_kick_drift(int threads, ParticleSystem& p, double half_dt, double dt, std::vector<Vec3>& v_est,
                         const DriftExtras& extras) {
   v_est.resize(p.size());
   // Raw arrays captured by value (see kick_and_scan).
@@ -52,7 +52,7 @@ bool opening_kick_drift(ParticleSystem& p, double half_dt, double dt, std::vecto
   const double limit_sq = extras.limit_sq;
   double* const stiff = extras.stiffness ? extras.stiffness->data() : nullptr;
   int moved = 0;
-#pragma omp parallel reduction(| : moved)
+#pragma omp parallel num_threads(threads) reduction(| : moved)
   for_each_in_blocks({p.fluid, p.shell}, [=, &moved](std::uint32_t i) {
     const Vec3 dv = (half_dt / mass[i]) * f[i];
     if (active[i]) {
@@ -74,13 +74,14 @@ void plate_velocity_estimate(const ParticleSystem& p, double upper_plate_velocit
   for (std::uint32_t i = p.upper_plate.begin; i < p.upper_plate.end; ++i) v_est[i] = Vec3(0, 0, upper_plate_velocity);
 }
 
-KickScan closing_kick(ParticleSystem& p, double half_dt, const std::vector<double>& stiffness, double speed_limit_sq) {
-  return kick_and_scan(p, half_dt, true, stiffness, speed_limit_sq);
+KickScan closing_kick(int threads, ParticleSystem& p, double half_dt, const std::vector<double>& stiffness,
+                      double speed_limit_sq) {
+  return kick_and_scan(threads, p, half_dt, true, stiffness, speed_limit_sq);
 }
 
-KickScan scan_state(const ParticleSystem& p, const std::vector<double>& stiffness, double speed_limit_sq) {
+KickScan scan_state(int threads, const ParticleSystem& p, const std::vector<double>& stiffness, double speed_limit_sq) {
   // The pass with kick = false only reads p.
-  return kick_and_scan(const_cast<ParticleSystem&>(p), 0.0, false, stiffness, speed_limit_sq);
+  return kick_and_scan(threads, const_cast<ParticleSystem&>(p), 0.0, false, stiffness, speed_limit_sq);
 }
 
 }  // namespace capsim

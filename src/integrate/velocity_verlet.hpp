@@ -5,7 +5,8 @@
 // Each half of the step is one pass over the particles: the opening pass also
 // predicts v(t+dt) for the viscous terms, the closing pass also gathers what
 // the blow-up guard and the adaptive timestep need (fewer sweeps over memory
-// and fewer OpenMP regions per step).
+// and fewer OpenMP regions per step). `threads` is the team of each pass (the
+// Simulation's thread count), split block by block as the force passes are.
 #include <cstdint>
 #include <vector>
 
@@ -28,7 +29,7 @@ struct DriftExtras {
 // v += dt/2 F/m; x += dt v; v_est = v + dt/2 F/m, the predicted v(t+dt) of the
 // velocity-dependent terms (the role of LAMMPS's vest). Plates are not touched.
 // Returns whether a fluid or shell particle failed the rebuild test of `extras`.
-bool opening_kick_drift(ParticleSystem& p, double half_dt, double dt, std::vector<Vec3>& v_est,
+bool opening_kick_drift(int threads, ParticleSystem& p, double half_dt, double dt, std::vector<Vec3>& v_est,
                         const DriftExtras& extras = {});
 
 // Velocity estimate of the plate particles: at rest (lower), plate velocity (upper).
@@ -44,9 +45,10 @@ struct KickScan {
 };
 
 // v += dt/2 F/m, then the scan above (stiffness: N/m per particle).
-KickScan closing_kick(ParticleSystem& p, double half_dt, const std::vector<double>& stiffness, double speed_limit_sq);
+KickScan closing_kick(int threads, ParticleSystem& p, double half_dt, const std::vector<double>& stiffness,
+                      double speed_limit_sq);
 
 // The same scan without a kick (state at rest, before the first step).
-KickScan scan_state(const ParticleSystem& p, const std::vector<double>& stiffness, double speed_limit_sq);
+KickScan scan_state(int threads, const ParticleSystem& p, const std::vector<double>& stiffness, double speed_limit_sq);
 
 }  // namespace capsim

@@ -9,8 +9,9 @@
 
 namespace capsim {
 
-void NeighborLists::configure(const NeighborPlan& plan, const ParticleSystem& p) {
+void NeighborLists::configure(const NeighborPlan& plan, const ParticleSystem& p, int threads) {
   plan_ = plan;
+  threads_ = threads;
   ff_ = PairList{};
   fs_ = PairList{};
   sp_ = PairList{};
@@ -19,7 +20,7 @@ void NeighborLists::configure(const NeighborPlan& plan, const ParticleSystem& p)
   sp_.enabled = plan.shell_plate && p.lower_plate.size() + p.upper_plate.size() > 0;
   ff_.owners = fs_.owners = p.fluid;
   sp_.owners = p.shell;
-  scratch_.resize(static_cast<std::size_t>(omp_get_max_threads()));
+  scratch_.resize(static_cast<std::size_t>(threads));
 }
 
 // The grid spans the active particles' bounding box, not the whole domain:
@@ -28,7 +29,7 @@ void NeighborLists::configure_grid(const ParticleSystem& p) {
   const double cutoff = std::max({plan_.cutoff_ff, plan_.cutoff_fs, plan_.cutoff_sp}) + plan_.skin;
   double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
   const auto n = static_cast<std::int64_t>(p.size());
-#pragma omp parallel for schedule(static) reduction(min : lo[:3]) reduction(max : hi[:3])
+#pragma omp parallel for schedule(static) num_threads(threads_) reduction(min : lo[:3]) reduction(max : hi[:3])
   for (std::int64_t i = 0; i < n; ++i) {
     if (!p.active[i]) continue;
     for (int d = 0; d < 3; ++d) {
@@ -91,7 +92,7 @@ bool NeighborLists::needs_rebuild(const ParticleSystem& p, std::initializer_list
   // Raw arrays captured by value: through p, GCC reloads the pointers in every iteration.
   const Vec3 *const x = p.position.data(), *const x_ref = reference_.data();
   const std::uint8_t* const active = p.active.data();
-#pragma omp parallel reduction(| : moved)
+#pragma omp parallel num_threads(threads_) reduction(| : moved)
   for_each_in_blocks(blocks, [=, &moved](std::uint32_t i) {
     if (active[i] && (x[i] - x_ref[i]).squaredNorm() > limit_sq) moved = 1;
   });
@@ -106,8 +107,7 @@ void NeighborLists::sweep(const ParticleSystem& p, const Sweep& s) {
   const auto n_owners = static_cast<std::int64_t>(owners.size());
   for (PairList* list : s.lists)
     if (list) list->offset.assign(owners.size() + 1, 0);
-  const int threads = static_cast<int>(scratch_.size());
-#pragma omp parallel num_threads(threads)
+#pragma omp parallel num_threads(threads_)
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
     const std::int64_t k0 = n_owners * t / nt, k1 = n_owners * (t + 1) / nt;

@@ -24,7 +24,8 @@ struct NeighborPlan {
 
 class NeighborLists {
  public:
-  void configure(const NeighborPlan& plan, const ParticleSystem& p);
+  // `threads`: the team of every pass over the lists' particles (the owners split among them).
+  void configure(const NeighborPlan& plan, const ParticleSystem& p, int threads);
   void build(const ParticleSystem& p);
   bool needs_rebuild(const ParticleSystem& p) const;
   // The same test for the particles of `blocks` only (the others tested elsewhere, as the
@@ -60,6 +61,7 @@ class NeighborLists {
   // Per-thread scratch kept between builds (no allocation once warm).
   std::vector<std::array<std::vector<std::uint32_t>, 2>> scratch_;
   long builds_ = 0;
+  int threads_ = 1;
 };
 
 }  // namespace capsim

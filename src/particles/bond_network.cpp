@@ -33,11 +33,11 @@ void BondNetwork::finalize(const IndexRange& shell) {
 }
 
 std::size_t BondNetwork::break_overstretched(const std::vector<Vec3>& x, double break_ratio, std::int64_t step,
-                                             double time) {
+                                             double time, int threads) {
   const double ratio_sq = break_ratio * break_ratio;
   const auto n = static_cast<std::int64_t>(size());
   std::size_t newly = 0;
-#pragma omp parallel for schedule(static) reduction(+ : newly)
+#pragma omp parallel for schedule(static) num_threads(threads) reduction(+ : newly)
   for (std::int64_t b = 0; b < n; ++b) {
     if (broken_step_[b] >= 0) continue;
     if (break_if_overstretched(b, (x[i_[b]] - x[j_[b]]).squaredNorm(), ratio_sq, step, time)) ++newly;

@@ -25,7 +25,8 @@ class BondNetwork {
 
   // Marks every intact bond longer than its threshold broken at `step`.
   // Returns the number that broke now.
-  std::size_t break_overstretched(const std::vector<Vec3>& x, double break_ratio, std::int64_t step, double time);
+  std::size_t break_overstretched(const std::vector<Vec3>& x, double break_ratio, std::int64_t step, double time,
+                                  int threads);
   // The same test for one bond of squared length r_sq (the fused force pass of
   // forces/bond_loop.hpp). Safe in parallel over distinct bonds; the caller adds
   // the number that broke with count_new_breaks.

@@ -23,7 +23,7 @@ WallLoads add_wall_repulsion(const ForceContext& ctx, const RepulsiveWall& wall,
   const IndexRange movers{p.fluid.begin, p.shell.end};
   OrderedSum up, low, k_up, energy;
   std::int64_t crossing = -1;
-#pragma omp parallel
+#pragma omp parallel num_threads(acc.threads())
   {
     const int t = ForceAccumulator::thread();
     std::vector<Vec3>& buf = acc.force.of(t);

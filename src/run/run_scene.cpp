@@ -52,8 +52,9 @@ std::string signal_name(int sig) {
   }
 }
 
-// A new run's thread count: --threads, else OMP_NUM_THREADS, else what the load leaves free
-// (run/default_threads.hpp), said on stderr since it is not the user's choice.
+// A new run's thread count: --threads, else OMP_NUM_THREADS (read once here, as libgomp parsed it),
+// else what the load leaves free (run/default_threads.hpp), said on stderr since it is not the
+// user's choice. The count goes to the Simulation, whose every parallel region asks for it.
 int new_run_threads(const RunOptions& options) {
   if (options.threads > 0) return options.threads;
   const char* env = std::getenv("OMP_NUM_THREADS");
@@ -65,10 +66,9 @@ int new_run_threads(const RunOptions& options) {
   return threads;
 }
 
-void use_threads(int threads) {
-  omp_set_dynamic(0);
-  omp_set_num_threads(threads);
-}
+// Teams of exactly the size a region asks for (OMP_DYNAMIC=true would let libgomp give fewer,
+// and the sums of a run then depend on the load).
+void fixed_team_sizes() { omp_set_dynamic(0); }
 
 // The step loop and the end of a run, new or restarted.
 // A new run (fresh) writes its first rows, frame and checkpoint here, so that a failure
@@ -201,8 +201,8 @@ int restart_run(const RunOptions& options) {
                  "capsim: warning: restarting with a binary of physics fingerprint %s; the checkpoint was "
                  "written by %s, so the result will not be bit-identical to an uninterrupted run of either\n",
                  fingerprint.c_str(), ckpt.physics_fingerprint.c_str());
-  use_threads(threads);
-  Simulation sim(config);
+  fixed_team_sizes();
+  Simulation sim(config, threads);
   sim.restore(ckpt.state);
   RunOutputs out(dir, sim, {ckpt.scene_file, threads, stored.author}, ckpt);
   Progress progress(config.run.end_displacement, config.run.max_time, options.quiet);
@@ -220,11 +220,11 @@ int run_scene(const RunOptions& options) {
   if (!options.restart_dir.empty()) return restart_run(options);
   const SceneConfig config = load_scene_file(options.scene, options.overrides);
   const int threads = new_run_threads(options);
-  use_threads(threads);
+  fixed_team_sizes();
   const fs::path dir(options.output_dir);
   const OutputFolder folder(dir, options.overwrite ? FolderUse::kOverwrite : FolderUse::kNewRun);
 
-  Simulation sim(config);
+  Simulation sim(config, threads);
   RunOutputs out(dir, sim, {options.scene, threads});
   Progress progress(config.run.end_displacement, config.run.max_time, options.quiet);
   return drive(sim, out, progress, options, threads, dir, true);

@@ -25,20 +25,24 @@ double body_height(const ParticleSystem& p) {
   return hi - lo;
 }
 
+int checked_threads(int threads) {
+  if (threads < 1 || threads > OrderedSum::kMaxThreads)
+    throw Error("--threads " + std::to_string(threads) + ": expected 1 to " + std::to_string(OrderedSum::kMaxThreads));
+  return threads;
+}
+
 }  // namespace
 
-Simulation::Simulation(const SceneConfig& config)
-    : config_(config),
+Simulation::Simulation(const SceneConfig& config, int threads)
+    : threads_(checked_threads(threads)),
+      config_(config),
       scene_(build_scene(config)),
-      terms_(build_terms(config, scene_, omp_get_max_threads())),
+      terms_(build_terms(config, scene_, threads_)),
       plate_(config.plates, scene_.plates.upper_z, config.settle.duration),
       dt_control_(config.integrator.safety, config.integrator.dt_max, config.integrator.dt_min) {
   ParticleSystem& p = scene_.particles;
-  const int threads = omp_get_max_threads();
-  if (threads > OrderedSum::kMaxThreads)
-    throw Error("--threads " + std::to_string(threads) + ": at most " + std::to_string(OrderedSum::kMaxThreads));
   stiffness_.assign(p.size(), 0.0);
-  acc_.bind(threads, p, stiffness_);
+  acc_.bind(threads_, p, stiffness_);
   acc_.track_stiffness = config.integrator.mode == TimestepMode::Adaptive;
   velocity_estimate_.assign(p.size(), Vec3::Zero());
   for (auto i = p.fluid.begin; i < p.fluid.end; ++i) p.density[i] = config.fluid.rest_density;
@@ -48,7 +52,7 @@ Simulation::Simulation(const SceneConfig& config)
     compressing_ = true;
     contact_gap_ = body_height(p) + scene_.plates.contact_reach;
   }
-  neighbors_.configure(neighbor_plan(), p);
+  neighbors_.configure(neighbor_plan(), p, threads_);
   neighbors_.build(p);
   compute_forces();
   dt_ =
@@ -107,7 +111,7 @@ void Simulation::step() {
   const double half = 0.5 * dt_;
   // The drift pass also makes the neighbour lists' rebuild test for the particles it moves,
   // and zeroes their forces and stiffness for this step's force pass.
-  const bool moved = opening_kick_drift(p, half, dt_, velocity_estimate_,
+  const bool moved = opening_kick_drift(threads_, p, half, dt_, velocity_estimate_,
                                         {&neighbors_.reference(), neighbors_.rebuild_limit_sq(), &stiffness_});
   plate_.kick(half, loads_.upper, time_);
   plate_.drift(time_, dt_);
@@ -133,7 +137,7 @@ void Simulation::step() {
 
   const double t1 = omp_get_wtime();
   const double limit = guard_speed();
-  const KickScan scan = closing_kick(p, half, stiffness_, limit * limit);
+  const KickScan scan = closing_kick(threads_, p, half, stiffness_, limit * limit);
   plate_.kick(half, loads_.upper, time_);
   check_blow_up(scan);
   if (config_.integrator.mode == TimestepMode::Adaptive) dt_ = next_adaptive_dt(scan);
@@ -145,9 +149,9 @@ void Simulation::compute_forces(std::uint32_t terms) { compute_forces(terms, nul
 std::size_t Simulation::compute_forces(std::uint32_t terms, const BondBreakRule* breaking, bool free_zeroed) {
   ParticleSystem& p = scene_.particles;
   if (free_zeroed)
-    ForceAccumulator::clear(p, stiffness_, {p.lower_plate, p.upper_plate});
+    acc_.clear(p, stiffness_, {p.lower_plate, p.upper_plate});
   else
-    ForceAccumulator::clear(p, stiffness_, {p.fluid, p.shell, p.lower_plate, p.upper_plate});
+    acc_.clear(p, stiffness_, {p.fluid, p.shell, p.lower_plate, p.upper_plate});
   acc_.potential_energy = 0;
   const ForceContext ctx{p, velocity_estimate_, neighbors_, scene_.bonds, plate_.z(), scene_.plates.lower_z, breaking};
   auto chosen = [&](const ForceTerm& term) { return (terms & term.bit()) != 0; };
@@ -222,7 +226,7 @@ double Simulation::displacement() const {
 
 DtLimits Simulation::stability_limits() const {
   const double limit = config_.integrator.max_speed;
-  return stability_limits(scan_state(scene_.particles, stiffness_, limit * limit));
+  return stability_limits(scan_state(threads_, scene_.particles, stiffness_, limit * limit));
 }
 
 DtLimits Simulation::stability_limits(const KickScan& scan) const {

@@ -1,6 +1,8 @@
 #pragma once
 // One capsule compression: the scene, its force terms, the integrator and the
-// plate drive. step() advances one timestep; observe() measures.
+// plate drive. step() advances one timestep; observe() measures. Every parallel
+// pass of it runs on its own thread count, given at construction, so that
+// simulations of different counts can share a process.
 #include <memory>
 #include <string>
 
@@ -22,7 +24,7 @@ namespace capsim {
 
 class Simulation {
  public:
-  explicit Simulation(const SceneConfig& config);
+  Simulation(const SceneConfig& config, int threads);
   // The force accumulator is bound to this object's arrays: not copyable or movable.
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
@@ -40,6 +42,7 @@ class Simulation {
   double kinetic_energy() const;
 
   const SceneConfig& config() const { return config_; }
+  int threads() const { return threads_; }
   const Scene& scene() const { return scene_; }
   Scene& mutable_scene() { return scene_; }
   ParticleSystem& particles() { return scene_.particles; }
@@ -100,6 +103,7 @@ class Simulation {
   double next_adaptive_dt(const KickScan& scan);
   BlowUpReport diagnose(std::int64_t i, const std::string& cause);
 
+  int threads_;
   SceneConfig config_;
   Scene scene_;
   NeighborLists neighbors_;

@@ -84,7 +84,7 @@ void SphFluid::sum_density(const ForceContext& ctx, const Kernel& kernel) {
   if (!density_buffers_.bound_to(p.density)) density_buffers_.bind(threads_, p.density, 0.0);
   p_over_rho_sq_.resize(p.size(), 0.0);
   double* p_over_rho_sq = p_over_rho_sq_.data();
-#pragma omp parallel
+#pragma omp parallel num_threads(threads_)
   {
 #pragma omp for schedule(static)
     for (std::int64_t k = 0; k < std::int64_t(fluid.size()); ++k)
