@@ -38,6 +38,22 @@ if(CAPSIM_SANITIZE)
 endif()
 
 find_package(OpenMP REQUIRED)
+# GCC's static libgomp in place of libgomp.so: libgomp reads OMP_WAIT_POLICY and GOMP_SPINCOUNT in its
+# constructor, and only a constructor in the same image can be ordered before it (by init priority),
+# which is how capsim sets its wait default without re-executing itself (src/app/omp_wait_defaults.hpp).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libgomp.a OUTPUT_VARIABLE CAPSIM_LIBGOMP_STATIC
+                  OUTPUT_STRIP_TRAILING_WHITESPACE)
+  get_target_property(CAPSIM_OPENMP_LIBS OpenMP::OpenMP_CXX INTERFACE_LINK_LIBRARIES)
+  if(IS_ABSOLUTE "${CAPSIM_LIBGOMP_STATIC}" AND EXISTS "${CAPSIM_LIBGOMP_STATIC}" AND CAPSIM_OPENMP_LIBS MATCHES
+                                                                                       "libgomp\\.so")
+    list(TRANSFORM CAPSIM_OPENMP_LIBS REPLACE ".*libgomp\\.so$" "${CAPSIM_LIBGOMP_STATIC}")
+    set_target_properties(OpenMP::OpenMP_CXX PROPERTIES INTERFACE_LINK_LIBRARIES "${CAPSIM_OPENMP_LIBS}")
+  else()
+    message(WARNING "no static libgomp (${CAPSIM_LIBGOMP_STATIC}): capsim's OpenMP wait default cannot be set "
+                    "before libgomp starts, so runs keep libgomp's own (docs/performance.md, \"Under load\")")
+  endif()
+endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(Boost REQUIRED COMPONENTS program_options)

@@ -203,9 +203,11 @@ int dispatch(const std::string& cmd, int argc, char** argv) {
 
 }  // namespace
 
+// capsim's OpenMP wait default, set before libgomp's constructor (linked into this binary, without a
+// priority, so after every prioritised one) reads the environment: app/omp_wait_defaults.hpp.
+__attribute__((constructor(101))) static void omp_wait_defaults_before_libgomp() { apply_omp_wait_defaults(); }
+
 int main(int argc, char** argv) {
-  // Re-executes this binary once with capsim's OpenMP wait default unless the user chose one.
-  apply_omp_wait_defaults(argv);
   if (argc < 2) {
     std::fputs(kUsage, stderr);
     return exit_status::kBadInput;

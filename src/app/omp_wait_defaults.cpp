@@ -1,7 +1,5 @@
 #include "app/omp_wait_defaults.hpp"
 
-#include <unistd.h>
-
 #include <cstdlib>
 #include <cstring>
 
@@ -12,23 +10,12 @@ constexpr const char* kGuard = "CAPSIM_OMP_DEFAULTS";
 
 bool is_set(const char* name) { return std::getenv(name) != nullptr; }
 
-// valgrind preloads its vgpreload_*.so; after an exec it would run the new image untraced.
-bool under_valgrind() {
-  const char* preload = std::getenv("LD_PRELOAD");
-  return preload != nullptr && std::strstr(preload, "vgpreload") != nullptr;
-}
-
 }  // namespace
 
-void apply_omp_wait_defaults(char** argv) {
-  if (is_set("OMP_WAIT_POLICY") || is_set("GOMP_SPINCOUNT") || is_set(kGuard) || under_valgrind()) return;
+void apply_omp_wait_defaults() {
+  if (is_set("OMP_WAIT_POLICY") || is_set("GOMP_SPINCOUNT") || is_set(kGuard)) return;
   setenv("GOMP_SPINCOUNT", kDefaultSpinCount, 1);
   setenv(kGuard, "applied", 1);
-  execv("/proc/self/exe", argv);
-  // No /proc, or exec refused: go on with libgomp's default, and leave the environment as it was for
-  // the processes this one starts (they would fail the same way).
-  unsetenv("GOMP_SPINCOUNT");
-  unsetenv(kGuard);
 }
 
 std::string omp_wait_setting() {

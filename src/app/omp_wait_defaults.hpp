@@ -8,11 +8,12 @@
 // one busy process). 1000 iterations cost 1.06x, at the idle ms/step of libgomp's default
 // (scripts/bench_under_load.py).
 //
-// libgomp reads these variables in its constructor, before main(), so setting them in main() is too
-// late: apply_omp_wait_defaults() sets GOMP_SPINCOUNT and re-executes /proc/self/exe with the same
-// argv, once (the guard CAPSIM_OMP_DEFAULTS=applied stops a second round). CAPSIM_OMP_DEFAULTS set to
-// anything beforehand (e.g. off) keeps libgomp's own default. Not under valgrind, which would stop
-// tracing at the exec.
+// libgomp reads these variables once, in its ELF constructor, before main(). The capsim binary links
+// GCC's static libgomp (CMakeLists.txt), so that this constructor is one of the binary's own, and
+// apply_omp_wait_defaults() runs before it from a constructor of the highest user priority (app/main.cpp):
+// the process sets its own environment and libgomp reads it, with no second program image. It sets
+// CAPSIM_OMP_DEFAULTS=applied beside GOMP_SPINCOUNT (processes started by this one inherit both);
+// CAPSIM_OMP_DEFAULTS set to anything beforehand (e.g. off) keeps libgomp's own default.
 #include <string>
 
 namespace capsim {
@@ -20,9 +21,9 @@ namespace capsim {
 // Iterations of libgomp's spin before a waiting thread sleeps (GOMP_SPINCOUNT).
 inline constexpr const char* kDefaultSpinCount = "1000";
 
-// Call first in main(). Returns only when no re-exec was needed or the exec failed (then the run goes
-// on with libgomp's default).
-void apply_omp_wait_defaults(char** argv);
+// Sets the default in this process's environment unless the user chose. Runs before the C++ runtime of
+// the binary is set up: it calls the C library only.
+void apply_omp_wait_defaults();
 
 // One phrase saying which wait setting this process runs with, for bench output.
 std::string omp_wait_setting();
