@@ -147,3 +147,117 @@ TEST(BlowUpGuard, RunEndsWithTheLastGoodFrameAndTheDiagnostic) {
   EXPECT_TRUE(std::isfinite(v_max));
   EXPECT_LT(v_max * 3e-8, 0.5 * 1.6e-6);
 }
+
+namespace {
+
+// `capsim run --defaults` at the QUICK spacing with `sets` (each "--set k=v"), into a fresh folder:
+// the exit status, summary.json and run.h5's recorded last good step.
+struct FailedRun {
+  int exit_status = -1;
+  nlohmann::json summary;
+  std::int64_t run_file_last_good = -1;
+};
+
+FailedRun run_to_failure(const std::string& name, const std::string& sets) {
+  const fs::path dir = fs::path(testing::TempDir()) / name;
+  fs::remove_all(dir);
+  const std::string cmd = std::string(CAPSIM_BINARY) + " run --defaults --set lattice.spacing=1.6e-6 " + sets +
+                          " --set output.observable_interval=2e-9 --threads 2 --quiet -o " + dir.string() + " 2>" +
+                          dir.string() + ".err";
+  FailedRun r;
+  const int status = std::system(cmd.c_str());
+  if (!WIFEXITED(status)) {
+    ADD_FAILURE() << "no exit status: " << cmd;
+    return r;
+  }
+  r.exit_status = WEXITSTATUS(status);
+  r.summary = nlohmann::json::parse(slurp(dir / "summary.json"));
+  h5::Handle f = h5::open_file_readonly((dir / "run.h5").string());
+  h5::Handle params = h5::open_group(f.id(), layout::kParameters);
+  if (h5::has_attribute(params.id(), "last_good_step"))
+    r.run_file_last_good = h5::read_int_attribute(params.id(), "last_good_step");
+  return r;
+}
+
+// What every blow-up of a run leaves: exit status 1, the report, the last good state as the final frame.
+void expect_blow_up_ending(const FailedRun& r, const std::string& kind, const std::string& cause) {
+  EXPECT_EQ(r.exit_status, 1);
+  const std::string st = r.summary["status"].get<std::string>();
+  EXPECT_EQ(st.rfind("failed: blow-up at step ", 0), 0u) << st;
+  ASSERT_TRUE(r.summary.contains("failure")) << st;
+  const auto& fail = r.summary["failure"];
+  EXPECT_EQ(fail["kind"], kind) << st;
+  EXPECT_NE(fail["cause"].get<std::string>().find(cause), std::string::npos) << fail["cause"];
+  EXPECT_LT(fail["last_good_step"].get<long>(), fail["step"].get<long>());
+  EXPECT_EQ(r.run_file_last_good, fail["last_good_step"].get<long>());
+  EXPECT_EQ(r.summary["final_frame"], "last good state before the failure");
+}
+
+}  // namespace
+
+TEST(BlowUpGuard, AParticleBeyondAWallIsABlowUpNamingIt) {
+  Simulation sim(test::config_with(test::coarse({"plates.model=wall"})), test::kThreads);
+  sim.step();
+  // The lowest shell particle, past the wall (its bonds break in that step's pass: 1.8 um down).
+  const ParticleSystem& p = sim.particles();
+  std::uint32_t i = p.shell.begin;
+  for (auto k = p.shell.begin; k < p.shell.end; ++k)
+    if (p.position[k].z() < p.position[i].z()) i = k;
+  sim.particles().position[i].z() = sim.scene().plates.lower_z - 1e-8;
+  const BlowUpReport r = step_until_blow_up(sim, 1);
+  EXPECT_EQ(r.particle, i);
+  EXPECT_EQ(r.kind, "shell");
+  EXPECT_EQ(r.step, 2);
+  EXPECT_NE(r.cause.find("crossed the lower plate"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("wall repulsion cannot evaluate the state"), std::string::npos) << r.message;
+  EXPECT_NE(r.term, "wall repulsion");  // the largest force among the terms that can evaluate the state
+  // The wall's passes stopped before their reductions (the last in the report's own evaluation): the
+  // next pass must start from zeroed thread buffers, so that two passes give the same forces.
+  sim.particles().position[i].z() = sim.scene().plates.lower_z + 1e-8;
+  sim.compute_forces();
+  const std::vector<Vec3> first = p.force;
+  sim.compute_forces();
+  EXPECT_EQ(p.force, first);
+}
+
+TEST(BlowUpGuard, AForceDrivenPlateFasterThanTheBoundsIsABlowUp) {
+  // 1e9 N/s on the plate's 1e-12 kg: it would pass through the capsule and the lower plate in its
+  // second step (the run then said "completed" at 135 % of H0). The speed bound fires first; lifted,
+  // the travel bound.
+  for (const char* max_speed : {"integrator.max_speed=100", "integrator.max_speed=1e6"}) {
+    Simulation sim(test::config_with(test::coarse({"plates.drive=force", "plates.force_rate=1e9", max_speed})),
+                   test::kThreads);
+    const BlowUpReport r = step_until_blow_up(sim, 5);
+    EXPECT_EQ(r.particle, -1);
+    EXPECT_EQ(r.kind, "upper plate");
+    const bool speed_bound = std::string(max_speed) == "integrator.max_speed=100";
+    EXPECT_NE(r.cause.find(speed_bound ? "above integrator.max_speed = 100 m/s" : "lattice spacings in one step"),
+              std::string::npos)
+        << r.message;
+    EXPECT_GT(sim.upper_plate().z(), sim.scene().plates.lower_z);
+  }
+}
+
+TEST(BlowUpGuard, PlatesThatCrossedEachOtherAreABlowUp) {
+  // The travel and speed bounds lifted: the plate jumps below the lower plate in one step.
+  Simulation sim(test::config_with(test::coarse({"plates.drive=force", "plates.force_rate=1e9",
+                                                 "integrator.max_speed=1e9", "integrator.max_step_travel=1e9"})),
+                 test::kThreads);
+  const BlowUpReport r = step_until_blow_up(sim, 5);
+  EXPECT_EQ(r.kind, "upper plate");
+  EXPECT_NE(r.cause.find("crossed the lower plate"), std::string::npos) << r.message;
+}
+
+TEST(BlowUpGuard, ARunWhoseParticleCrossesAWallEndsAsABlowUp) {
+  // 20 x the stable dt with the speed and travel bounds lifted: the shell flies through the walls.
+  const FailedRun r =
+      run_to_failure("capsim_wall_crossing",
+                     "--set plates.model=wall --set plates.speed=2 --set integrator.timestep=fixed --set "
+                     "integrator.dt=3e-8 --set integrator.max_speed=1e6 --set integrator.max_step_travel=1e6");
+  expect_blow_up_ending(r, "shell", "plate (z = ");
+}
+
+TEST(BlowUpGuard, ARunWhoseForceDrivenPlateRunsAwayEndsAsABlowUp) {
+  const FailedRun r = run_to_failure("capsim_plate_outrun", "--set plates.drive=force --set plates.force_rate=1e9");
+  expect_blow_up_ending(r, "upper plate", "above integrator.max_speed");
+}

@@ -5,6 +5,7 @@
 // team of every parallel region that adds to them (`num_threads(threads())`).
 #include <omp.h>
 
+#include <algorithm>
 #include <initializer_list>
 
 #include "common/ordered_sum.hpp"
@@ -70,6 +71,17 @@ struct ForceAccumulator {
           kp[t][i] = 0.0;
         }
       }
+  }
+
+  // Zeroes the other threads' buffers after a pass that stopped before its reduction (a term
+  // threw), so that the next pass starts from zero as reduce() would have left them.
+  void discard() {
+    for (int t = 1; t < threads(); ++t) {
+      std::vector<Vec3>& f = force.of(t);
+      std::vector<double>& k = stiffness.of(t);
+      std::fill(f.begin(), f.end(), Vec3::Zero());
+      std::fill(k.begin(), k.end(), 0.0);
+    }
   }
 };
 

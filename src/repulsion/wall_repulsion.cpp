@@ -1,8 +1,9 @@
 #include "repulsion/wall_repulsion.hpp"
 
+#include <cstdio>
 #include <string>
 
-#include "common/error.hpp"
+#include "forces/particle_fault.hpp"
 
 namespace capsim {
 namespace {
@@ -62,8 +63,13 @@ WallLoads add_wall_repulsion(const ForceContext& ctx, const RepulsiveWall& wall,
   }
   if (crossing >= 0) {
     const auto i = static_cast<std::uint32_t>(crossing);
-    throw Error("blow-up: " + std::string(kind_name(p.kind[i])) + " particle " + std::to_string(i) +
-                " crossed a plate (z = " + std::to_string(p.position[i].z()) + " m); term: wall repulsion");
+    const double z = p.position[i].z();
+    const bool lower = z <= ctx.lower_plate_z;
+    char cause[200];
+    std::snprintf(cause, sizeof cause, "crossed the %s plate (z = %.4g m, the plate at %.4g m; term: wall repulsion)",
+                  lower ? "lower" : "upper", z, lower ? ctx.lower_plate_z : ctx.upper_plate_z);
+    throw ParticleFault(crossing, std::string(kind_name(p.kind[i])) + " particle " + std::to_string(i) + " " + cause,
+                        cause);
   }
   acc.potential_energy += energy.total();
   return {up.total(), low.total(), k_up.total()};

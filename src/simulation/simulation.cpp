@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "common/error.hpp"
+#include "forces/particle_fault.hpp"
 #include "integrate/velocity_verlet.hpp"
 #include "simulation/release.hpp"
 
@@ -129,7 +130,12 @@ void Simulation::step() {
 
   refresh_neighbors(moved);
   const BondBreakRule rule{config_.shell.break_ratio, step_, time_};
-  const std::size_t broke = compute_forces(kAllTerms, &rule, true);
+  std::size_t broke = 0;
+  try {
+    broke = compute_forces(kAllTerms, &rule, true);
+  } catch (const ParticleFault& fault) {
+    throw BlowUpError(diagnose(fault.particle(), fault.cause()));
+  }
   if (broke > 0 && first_break_step_ < 0) {
     first_break_step_ = step_;
     first_break_displacement_ = displacement();
@@ -167,11 +173,16 @@ std::size_t Simulation::compute_forces(std::uint32_t terms, const BondBreakRule*
   if (density) terms_.sph->compute_density(ctx);
   lap(times_.density);
   TermReport report;
-  for (const auto& term : terms_.terms)
-    if (chosen(*term) && !term->after_reduction()) {
-      term->add_forces(ctx, acc_, report);
-      lap(stage_time(term->stage()));
-    }
+  try {
+    for (const auto& term : terms_.terms)
+      if (chosen(*term) && !term->after_reduction()) {
+        term->add_forces(ctx, acc_, report);
+        lap(stage_time(term->stage()));
+      }
+  } catch (const ParticleFault&) {
+    acc_.discard();  // the pass stopped before its reduction
+    throw;
+  }
   acc_.reduce(p);
   lap(times_.repulsion);
   for (const auto& term : terms_.terms)
@@ -268,6 +279,30 @@ void Simulation::check_blow_up(const KickScan& scan) {
   }
   if (!std::isfinite(plate_.z()) || !std::isfinite(plate_.velocity()))
     throw BlowUpError(diagnose(-1, "non-finite upper plate position or velocity"));
+  check_plate(guard_speed());
+}
+
+void Simulation::check_plate(double speed_limit) {
+  char cause[200];
+  if (!(plate_.z() > scene_.plates.lower_z)) {
+    std::snprintf(cause, sizeof cause, "it crossed the lower plate (at z = %.4g m)", scene_.plates.lower_z);
+    throw BlowUpError(diagnose(-1, cause));
+  }
+  // The displacement drive's speed is the scene's; the force drive's is the plate's own dynamics,
+  // guarded as a particle's is.
+  if (!plate_.force_driven()) return;
+  const double v = std::abs(plate_.velocity());
+  if (v > config_.integrator.max_speed)
+    std::snprintf(cause, sizeof cause, "speed %.4g m/s above integrator.max_speed = %.4g m/s", v,
+                  config_.integrator.max_speed);
+  else if (v > speed_limit)
+    std::snprintf(cause, sizeof cause,
+                  "speed %.4g m/s moves it %.3g lattice spacings in one step of %.3g s "
+                  "(integrator.max_step_travel = %.3g)",
+                  v, v * dt_ / config_.lattice.spacing, dt_, config_.integrator.max_step_travel);
+  else
+    return;
+  throw BlowUpError(diagnose(-1, cause));
 }
 
 BlowUpReport Simulation::diagnose(std::int64_t i, const std::string& cause) {
@@ -304,9 +339,15 @@ BlowUpReport Simulation::diagnose(std::int64_t i, const std::string& cause) {
   double worst = -1;
   std::string worst_name = "none";
   for (const auto& term : terms_.terms) {
-    compute_forces(term->bit());
-    const double f = p.force[i].norm();
     char part[128];
+    try {
+      compute_forces(term->bit());
+    } catch (const ParticleFault&) {  // the term that cannot evaluate this state: no force to report
+      std::snprintf(part, sizeof part, " %s cannot evaluate the state;", term->name());
+      msg += part;
+      continue;
+    }
+    const double f = p.force[i].norm();
     std::snprintf(part, sizeof part, " %s %.3g N;", term->name(), f);
     msg += part;
     if (!(f <= worst)) {

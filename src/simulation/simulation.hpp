@@ -99,6 +99,9 @@ class Simulation {
   double guard_speed() const;
   // Throws BlowUpError when the closing scan flagged a particle, or the plate is not finite.
   void check_blow_up(const KickScan& scan);
+  // Throws BlowUpError when the upper plate is at or below the lower one, or (force drive) when it
+  // is faster than max_speed or than `speed_limit` (m/s, the travel bound of guard_speed()).
+  void check_plate(double speed_limit);
   // The adaptive step; a collapse below dt_min is a blow-up naming its particle.
   double next_adaptive_dt(const KickScan& scan);
   BlowUpReport diagnose(std::int64_t i, const std::string& cause);
