@@ -159,8 +159,7 @@ struct FailedRun {
 };
 
 FailedRun run_to_failure(const std::string& name, const std::string& sets) {
-  const fs::path dir = fs::path(testing::TempDir()) / name;
-  fs::remove_all(dir);
+  const fs::path dir = fresh_dir(name);
   const std::string cmd = std::string(CAPSIM_BINARY) + " run --defaults --set lattice.spacing=1.6e-6 " + sets +
                           " --set output.observable_interval=2e-9 --threads 2 --quiet -o " + dir.string() + " 2>" +
                           dir.string() + ".err";
