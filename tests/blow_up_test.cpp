@@ -209,7 +209,9 @@ TEST(BlowUpGuard, AParticleBeyondAWallIsABlowUpNamingIt) {
   EXPECT_EQ(r.step, 2);
   EXPECT_NE(r.cause.find("crossed the lower plate"), std::string::npos) << r.message;
   EXPECT_NE(r.message.find("wall repulsion cannot evaluate the state"), std::string::npos) << r.message;
-  EXPECT_NE(r.term, "wall repulsion");  // the largest force among the terms that can evaluate the state
+  EXPECT_EQ(r.term, "wall repulsion");  // the term that found the failure
+  EXPECT_EQ(r.term_force, 0.0);
+  EXPECT_NE(r.message.find("failing: wall repulsion"), std::string::npos) << r.message;
   // The wall's passes stopped before their reductions (the last in the report's own evaluation): the
   // next pass must start from zeroed thread buffers, so that two passes give the same forces.
   sim.particles().position[i].z() = sim.scene().plates.lower_z + 1e-8;
@@ -254,6 +256,7 @@ TEST(BlowUpGuard, ARunWhoseParticleCrossesAWallEndsAsABlowUp) {
                      "--set plates.model=wall --set plates.speed=2 --set integrator.timestep=fixed --set "
                      "integrator.dt=3e-8 --set integrator.max_speed=1e6 --set integrator.max_step_travel=1e6");
   expect_blow_up_ending(r, "shell", "plate (z = ");
+  EXPECT_EQ(r.summary["failure"]["term"], "wall repulsion");
 }
 
 TEST(BlowUpGuard, ARunWhoseForceDrivenPlateRunsAwayEndsAsABlowUp) {

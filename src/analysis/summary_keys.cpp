@@ -52,7 +52,8 @@ const std::vector<SummaryKey> kSummaryKeys = {
     {"restarts", "integer", "1", P::Always, "how many times the run was continued with `--restart`"},
     {"failure", "object", "", P::BlowUp,
      "{`step`, `time_s`, `particle` (index in run.h5; -1 for the upper plate), `kind`, `position_m`, "
-     "`velocity_m_per_s`, `cause`, `term` (the force term with the largest force on the particle), "
+     "`velocity_m_per_s`, `cause`, `term` (the force term with the largest force on the particle, or the one "
+     "that cannot evaluate its state, e.g. `wall repulsion` for a particle beyond a wall, with `term_force_N` 0), "
      "`term_force_N`, `last_good_step`, `last_good_time_s`}; the other numbers then describe the last good state"},
     {"final_frame", "string", "", P::BlowUp, "`last good state before the failure`"},
     {"fracture_mode", "string", "", P::Analysis, "`intact`, `single_crack` or `multiple_cracks`"},

@@ -337,7 +337,7 @@ BlowUpReport Simulation::diagnose(std::int64_t i, const std::string& cause) {
   const std::vector<Vec3> saved = p.force;
   const PlateLoads saved_loads = loads_;
   double worst = -1;
-  std::string worst_name = "none";
+  std::string worst_name = "none", unable;
   for (const auto& term : terms_.terms) {
     char part[128];
     try {
@@ -345,6 +345,7 @@ BlowUpReport Simulation::diagnose(std::int64_t i, const std::string& cause) {
     } catch (const ParticleFault&) {  // the term that cannot evaluate this state: no force to report
       std::snprintf(part, sizeof part, " %s cannot evaluate the state;", term->name());
       msg += part;
+      unable = term->name();
       continue;
     }
     const double f = p.force[i].norm();
@@ -357,9 +358,10 @@ BlowUpReport Simulation::diagnose(std::int64_t i, const std::string& cause) {
   }
   p.force = saved;
   loads_ = saved_loads;
-  r.term = worst_name;
-  r.term_force = worst;
-  r.message = msg + " largest: " + worst_name;
+  // A term that cannot evaluate the state is the one that found the failure: it is named.
+  r.term = unable.empty() ? worst_name : unable;
+  r.term_force = unable.empty() ? worst : 0.0;
+  r.message = msg + (unable.empty() ? " largest: " : " failing: ") + r.term;
   return r;
 }
 
