@@ -24,7 +24,6 @@
 // the oracle's scale of a kernel pair carries that factor
 // (oracle/reference_forces.cpp, edge_conditioning).
 #include <gtest/gtest.h>
-#include <omp.h>
 
 #include <cmath>
 #include <random>
@@ -294,8 +293,7 @@ struct Run {
 };
 
 Run run_stages(const SceneConfig& config, int threads, bool check_oracle) {
-  omp_set_num_threads(threads);
-  Simulation sim(config);
+  Simulation sim(config, threads);
   const ParticleSystem& p = sim.particles();
   const double dl = config.lattice.spacing;
   const double half_skin = 0.5 * config.integrator.skin_ratio * dl;
@@ -383,7 +381,6 @@ Run run_stages(const SceneConfig& config, int threads, bool check_oracle) {
     }
   }
   record("particles left the domain");
-  omp_set_num_threads(2);
   return run;
 }
 
@@ -481,8 +478,7 @@ namespace {
 
 void check_class_split(const SceneConfig& config) {
   for (int threads : {1, 2}) {
-    omp_set_num_threads(threads);
-    Simulation sim(config);
+    Simulation sim(config, threads);
     ASSERT_EQ(sim.respa(), 3);
     jitter(sim, 0.2 * config.integrator.skin_ratio * config.lattice.spacing, 0.05, 41);
     for (int k = 0; k < 4; ++k) sim.step();
@@ -515,7 +511,6 @@ void check_class_split(const SceneConfig& config) {
     for (std::size_t i = 0; i < p.size(); ++i) sum[i] += p.force[i];
     expect_matches(sum, fast_stiffness, oracle::all_terms(s, rho), p, false, stage + " / fast + slow");
   }
-  omp_set_num_threads(2);
 }
 
 }  // namespace

@@ -45,7 +45,7 @@ TEST(Respa, WithoutSlowTermsItIsVelocityVerletBitForBit) {
     o.push_back("integrator.respa=" + k);
     return test::config_with(test::coarse(o));
   };
-  Simulation one(with("1")), four(with("4"));
+  Simulation one(with("1"), test::kThreads), four(with("4"), test::kThreads);
   shake(one, one.particles().shell, 0.05, 3);
   shake(four, four.particles().shell, 0.05, 3);
   for (int k = 0; k < 400; ++k) one.step();
@@ -65,7 +65,7 @@ TEST(Respa, SlowTermsChangeTheTrajectory) {
     return test::config_with(
         test::coarse({"plates.speed=2", "integrator.timestep=fixed", "integrator.dt=5e-10", "integrator.respa=" + k}));
   };
-  Simulation one(with("1")), two(with("2"));
+  Simulation one(with("1"), test::kThreads), two(with("2"), test::kThreads);
   for (int k = 0; k < 200; ++k) one.step();
   for (int k = 0; k < 100; ++k) two.step();
   ASSERT_EQ(one.step_count(), two.step_count());
@@ -83,7 +83,7 @@ TEST(Respa, SlowBoundsBoundTheOuterStep) {
   const auto with = [](const std::string& k) {
     return test::config_with(test::coarse({"fluid.sound_speed=110", "integrator.respa=" + k}));
   };
-  Simulation k1(with("1")), k8(with("8"));
+  Simulation k1(with("1"), test::kThreads), k8(with("8"), test::kThreads);
   const DtLimits l1 = k1.stability_limits(), l8 = k8.stability_limits();
   const double slow = l1.tightest(TimeClass::Slow), fast = l1.tightest(TimeClass::Fast);
   ASSERT_LT(fast, slow);
@@ -107,11 +107,11 @@ TEST(Respa, SaveAndRestoreBetweenOuterStepsContinueIdentically) {
   // goes on in lockstep with it (the slow force and loads are in the state).
   const SceneConfig c =
       test::config_with(test::coarse({"plates.speed=4", "shell.break_ratio=1.03", "integrator.respa=3"}));
-  Simulation a(c);
+  Simulation a(c, test::kThreads);
   for (int k = 0; k < 50; ++k) a.step();
   const SimulationState saved = a.save_state();
   ASSERT_EQ(saved.slow_force.size(), a.particles().size());
-  Simulation b(c);
+  Simulation b(c, test::kThreads);
   b.restore(saved);
   EXPECT_TRUE(same_bits(a.particles().force, b.particles().force));
   EXPECT_EQ(a.loads().upper, b.loads().upper);
@@ -128,7 +128,7 @@ TEST(Respa, SaveAndRestoreBetweenOuterStepsContinueIdentically) {
   EXPECT_TRUE(same_bits(a.particles().velocity, b.particles().velocity));
   EXPECT_TRUE(same_bits(a.particles().force, b.particles().force));
   // A state of velocity Verlet has no slow force: restoring it under K > 1 is refused by name.
-  Simulation verlet(test::config_with(test::coarse({"plates.speed=4", "shell.break_ratio=1.03"})));
+  Simulation verlet(test::config_with(test::coarse({"plates.speed=4", "shell.break_ratio=1.03"})), test::kThreads);
   try {
     b.restore(verlet.save_state());
     ADD_FAILURE() << "a state without slow_force was restored under integrator.respa = 3";
@@ -152,7 +152,8 @@ double energy_error(int k, double dt, double duration, double sound_speed) {
       test::config_with({"lattice.spacing=1e-6", "capsule.outer_diameter=12e-6", "capsule.inner_diameter=8e-6",
                          "plates.width=16e-6", "plates.model=wall", "plates.clearance=2e-6", "settle.duration=1",
                          "run.max_time=10", "fluid.alpha=0", "shell.break_ratio=10", "repulsion.shift_force=true",
-                         "integrator.timestep=fixed", step, c0, "integrator.respa=" + std::to_string(k)}));
+                         "integrator.timestep=fixed", step, c0, "integrator.respa=" + std::to_string(k)}),
+      test::kThreads);
   shake(sim, sim.particles().fluid, 0.05 * sound_speed, 11);
   auto energy = [&] { return sim.kinetic_energy() + sim.potential_energy() + test::fluid_internal_energy(sim); };
   const double ke0 = sim.kinetic_energy(), e0 = energy();

@@ -55,7 +55,7 @@ void Simulation::respa_step() {
   ParticleSystem& p = scene_.particles;
   const double t0 = omp_get_wtime();
   const double half_outer = 0.5 * respa_ * dt_;
-  impulse_kick(p, half_outer, slow_force_);
+  impulse_kick(threads_, p, half_outer, slow_force_);
   plate_.impulse(half_outer, slow_loads_.upper);
   // The fast steps kick with the fast force alone.
   p.force = fast_force_;
@@ -71,7 +71,7 @@ void Simulation::respa_step() {
   fast_loads_ = loads_;
 
   const double t1 = omp_get_wtime();
-  predict_velocity(p, half_outer, slow_force_, velocity_estimate_);
+  predict_velocity(threads_, p, half_outer, slow_force_, velocity_estimate_);
   times_.integrate += omp_get_wtime() - t1;
   compute_forces(kAllTerms, nullptr, false, PassParts::Slow);
   slow_force_ = p.force;
@@ -80,7 +80,7 @@ void Simulation::respa_step() {
   const double t2 = omp_get_wtime();
   const double limit = guard_speed();
   // The stiffness sums are the last fast pass's: the closing scan's frequency is the fast class's.
-  KickScan scan = closing_kick(p, half_outer, stiffness_, limit * limit);
+  KickScan scan = closing_kick(threads_, p, half_outer, stiffness_, limit * limit);
   plate_.impulse(half_outer, slow_loads_.upper);
   sum_respa_parts();
   check_blow_up(scan);

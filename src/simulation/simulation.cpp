@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "common/error.hpp"
+#include "forces/particle_fault.hpp"
 #include "integrate/velocity_verlet.hpp"
 #include "simulation/release.hpp"
 
@@ -25,21 +26,25 @@ double body_height(const ParticleSystem& p) {
   return hi - lo;
 }
 
+int checked_threads(int threads) {
+  if (threads < 1 || threads > OrderedSum::kMaxThreads)
+    throw Error("--threads " + std::to_string(threads) + ": expected 1 to " + std::to_string(OrderedSum::kMaxThreads));
+  return threads;
+}
+
 }  // namespace
 
-Simulation::Simulation(const SceneConfig& config)
-    : config_(config),
+Simulation::Simulation(const SceneConfig& config, int threads)
+    : threads_(checked_threads(threads)),
+      config_(config),
       scene_(build_scene(config)),
-      terms_(build_terms(config, scene_, omp_get_max_threads())),
+      terms_(build_terms(config, scene_, threads_)),
       plate_(config.plates, scene_.plates.upper_z, config.settle.duration),
       dt_control_(config.integrator.safety, config.integrator.dt_max, config.integrator.dt_min),
       respa_(config.integrator.respa) {
   ParticleSystem& p = scene_.particles;
-  const int threads = omp_get_max_threads();
-  if (threads > OrderedSum::kMaxThreads)
-    throw Error("--threads " + std::to_string(threads) + ": at most " + std::to_string(OrderedSum::kMaxThreads));
   stiffness_.assign(p.size(), 0.0);
-  acc_.bind(threads, p, stiffness_);
+  acc_.bind(threads_, p, stiffness_);
   acc_.track_stiffness = config.integrator.mode == TimestepMode::Adaptive;
   velocity_estimate_.assign(p.size(), Vec3::Zero());
   for (auto i = p.fluid.begin; i < p.fluid.end; ++i) p.density[i] = config.fluid.rest_density;
@@ -49,7 +54,7 @@ Simulation::Simulation(const SceneConfig& config)
     compressing_ = true;
     contact_gap_ = body_height(p) + scene_.plates.contact_reach;
   }
-  neighbors_.configure(neighbor_plan(), p);
+  neighbors_.configure(neighbor_plan(), p, threads_);
   neighbors_.build(p);
   if (respa_ > 1)
     start_respa();
@@ -124,7 +129,7 @@ KickScan Simulation::verlet_step(PassParts parts) {
   const double half = 0.5 * dt_;
   // The drift pass also makes the neighbour lists' rebuild test for the particles it moves,
   // and zeroes their forces and stiffness for this step's force pass.
-  const bool moved = opening_kick_drift(p, half, dt_, velocity_estimate_,
+  const bool moved = opening_kick_drift(threads_, p, half, dt_, velocity_estimate_,
                                         {&neighbors_.reference(), neighbors_.rebuild_limit_sq(), &stiffness_});
   plate_.kick(half, loads_.upper, time_);
   plate_.drift(time_, dt_);
@@ -142,7 +147,12 @@ KickScan Simulation::verlet_step(PassParts parts) {
 
   refresh_neighbors(moved);
   const BondBreakRule rule{config_.shell.break_ratio, step_, time_};
-  const std::size_t broke = compute_forces(kAllTerms, &rule, true, parts);
+  std::size_t broke = 0;
+  try {
+    broke = compute_forces(kAllTerms, &rule, true, parts);
+  } catch (const ParticleFault& fault) {
+    throw BlowUpError(diagnose(fault.particle(), fault.cause()));
+  }
   if (broke > 0 && first_break_step_ < 0) {
     first_break_step_ = step_;
     first_break_displacement_ = displacement();
@@ -150,7 +160,7 @@ KickScan Simulation::verlet_step(PassParts parts) {
 
   const double t1 = omp_get_wtime();
   const double limit = guard_speed();
-  const KickScan scan = closing_kick(p, half, stiffness_, limit * limit);
+  const KickScan scan = closing_kick(threads_, p, half, stiffness_, limit * limit);
   plate_.kick(half, loads_.upper, time_);
   check_blow_up(scan);
   times_.integrate += omp_get_wtime() - t1;
@@ -169,11 +179,11 @@ std::size_t Simulation::compute_forces(std::uint32_t terms, const BondBreakRule*
   // A slow pass adds no stiffness and keeps the fast pass's sums (the adaptive dt and the plate read them).
   const bool slow = parts == PassParts::Slow;
   if (slow)
-    ForceAccumulator::clear_forces(p, {p.fluid, p.shell, p.lower_plate, p.upper_plate});
+    acc_.clear_forces(p, {p.fluid, p.shell, p.lower_plate, p.upper_plate});
   else if (free_zeroed)
-    ForceAccumulator::clear(p, stiffness_, {p.lower_plate, p.upper_plate});
+    acc_.clear(p, stiffness_, {p.lower_plate, p.upper_plate});
   else
-    ForceAccumulator::clear(p, stiffness_, {p.fluid, p.shell, p.lower_plate, p.upper_plate});
+    acc_.clear(p, stiffness_, {p.fluid, p.shell, p.lower_plate, p.upper_plate});
   acc_.potential_energy = 0;
   const ForceContext ctx{p,          velocity_estimate_,    neighbors_, scene_.bonds,
                          plate_.z(), scene_.plates.lower_z, breaking,   parts};
@@ -197,11 +207,16 @@ std::size_t Simulation::compute_forces(std::uint32_t terms, const BondBreakRule*
   if (density) terms_.sph->compute_density(ctx);
   lap(times_.density);
   TermReport report;
-  for (const auto& term : terms_.terms)
-    if (chosen(*term) && !term->after_reduction()) {
-      term->add_forces(ctx, acc_, report);
-      lap(stage_time(term->stage()));
-    }
+  try {
+    for (const auto& term : terms_.terms)
+      if (chosen(*term) && !term->after_reduction()) {
+        term->add_forces(ctx, acc_, report);
+        lap(stage_time(term->stage()));
+      }
+  } catch (const ParticleFault&) {
+    acc_.discard();  // the pass stopped before its reduction
+    throw;
+  }
   acc_.reduce(p);
   lap(times_.repulsion);
   for (const auto& term : terms_.terms)
@@ -258,7 +273,7 @@ double Simulation::displacement() const {
 
 DtLimits Simulation::stability_limits() const {
   const double limit = config_.integrator.max_speed;
-  return stability_limits(scan_state(scene_.particles, stiffness_, limit * limit));
+  return stability_limits(scan_state(threads_, scene_.particles, stiffness_, limit * limit));
 }
 
 DtLimits Simulation::stability_limits(const KickScan& scan) const {
@@ -301,6 +316,30 @@ void Simulation::check_blow_up(const KickScan& scan) {
   }
   if (!std::isfinite(plate_.z()) || !std::isfinite(plate_.velocity()))
     throw BlowUpError(diagnose(-1, "non-finite upper plate position or velocity"));
+  check_plate(guard_speed());
+}
+
+void Simulation::check_plate(double speed_limit) {
+  char cause[200];
+  if (!(plate_.z() > scene_.plates.lower_z)) {
+    std::snprintf(cause, sizeof cause, "it crossed the lower plate (at z = %.4g m)", scene_.plates.lower_z);
+    throw BlowUpError(diagnose(-1, cause));
+  }
+  // The displacement drive's speed is the scene's; the force drive's is the plate's own dynamics,
+  // guarded as a particle's is.
+  if (!plate_.force_driven()) return;
+  const double v = std::abs(plate_.velocity());
+  if (v > config_.integrator.max_speed)
+    std::snprintf(cause, sizeof cause, "speed %.4g m/s above integrator.max_speed = %.4g m/s", v,
+                  config_.integrator.max_speed);
+  else if (v > speed_limit)
+    std::snprintf(cause, sizeof cause,
+                  "speed %.4g m/s moves it %.3g lattice spacings in one step of %.3g s "
+                  "(integrator.max_step_travel = %.3g)",
+                  v, v * dt_ / config_.lattice.spacing, dt_, config_.integrator.max_step_travel);
+  else
+    return;
+  throw BlowUpError(diagnose(-1, cause));
 }
 
 BlowUpReport Simulation::diagnose(std::int64_t i, const std::string& cause) {
@@ -335,11 +374,18 @@ BlowUpReport Simulation::diagnose(std::int64_t i, const std::string& cause) {
   const std::vector<Vec3> saved = p.force;
   const PlateLoads saved_loads = loads_;
   double worst = -1;
-  std::string worst_name = "none";
+  std::string worst_name = "none", unable;
   for (const auto& term : terms_.terms) {
-    compute_forces(term->bit());
-    const double f = p.force[i].norm();
     char part[128];
+    try {
+      compute_forces(term->bit());
+    } catch (const ParticleFault&) {  // the term that cannot evaluate this state: no force to report
+      std::snprintf(part, sizeof part, " %s cannot evaluate the state;", term->name());
+      msg += part;
+      unable = term->name();
+      continue;
+    }
+    const double f = p.force[i].norm();
     std::snprintf(part, sizeof part, " %s %.3g N;", term->name(), f);
     msg += part;
     if (!(f <= worst)) {
@@ -349,9 +395,10 @@ BlowUpReport Simulation::diagnose(std::int64_t i, const std::string& cause) {
   }
   p.force = saved;
   loads_ = saved_loads;
-  r.term = worst_name;
-  r.term_force = worst;
-  r.message = msg + " largest: " + worst_name;
+  // A term that cannot evaluate the state is the one that found the failure: it is named.
+  r.term = unable.empty() ? worst_name : unable;
+  r.term_force = unable.empty() ? worst : 0.0;
+  r.message = msg + (unable.empty() ? " largest: " : " failing: ") + r.term;
   return r;
 }
 

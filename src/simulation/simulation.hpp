@@ -2,6 +2,8 @@
 // One capsule compression: the scene, its force terms, the integrator and the
 // plate drive. step() advances one timestep (under integrator.respa = K > 1 one
 // outer step of K fast steps, simulation/respa_step.cpp); observe() measures.
+// Every parallel pass of it runs on its own thread count, given at construction,
+// so that simulations of different counts can share a process.
 #include <memory>
 #include <string>
 
@@ -23,7 +25,7 @@ namespace capsim {
 
 class Simulation {
  public:
-  explicit Simulation(const SceneConfig& config);
+  Simulation(const SceneConfig& config, int threads);
   // The force accumulator is bound to this object's arrays: not copyable or movable.
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
@@ -44,6 +46,7 @@ class Simulation {
   double kinetic_energy() const;
 
   const SceneConfig& config() const { return config_; }
+  int threads() const { return threads_; }
   const Scene& scene() const { return scene_; }
   Scene& mutable_scene() { return scene_; }
   ParticleSystem& particles() { return scene_.particles; }
@@ -111,10 +114,14 @@ class Simulation {
   double guard_speed() const;
   // Throws BlowUpError when the closing scan flagged a particle, or the plate is not finite.
   void check_blow_up(const KickScan& scan);
+  // Throws BlowUpError when the upper plate is at or below the lower one, or (force drive) when it
+  // is faster than max_speed or than `speed_limit` (m/s, the travel bound of guard_speed()).
+  void check_plate(double speed_limit);
   // The adaptive step; a collapse below dt_min is a blow-up naming its particle.
   double next_adaptive_dt(const KickScan& scan);
   BlowUpReport diagnose(std::int64_t i, const std::string& cause);
 
+  int threads_;
   SceneConfig config_;
   Scene scene_;
   NeighborLists neighbors_;
