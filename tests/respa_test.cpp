@@ -13,6 +13,7 @@
 
 #include "common/error.hpp"
 #include "energy_support.hpp"
+#include "lockstep.hpp"
 #include "simulation/simulation.hpp"
 #include "test_support.hpp"
 
@@ -20,9 +21,7 @@ using namespace capsim;
 
 namespace {
 
-bool same_bits(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)) == 0;
-}
+using test::same_bits;
 
 void shake(Simulation& sim, IndexRange block, double rms, unsigned seed) {
   std::mt19937 rng(seed);
@@ -120,12 +119,7 @@ TEST(Respa, SaveAndRestoreBetweenOuterStepsContinueIdentically) {
     b.step();
   }
   ASSERT_GT(a.bonds().broken_count(), 0u);
-  EXPECT_EQ(a.step_count(), b.step_count());
-  EXPECT_EQ(a.time(), b.time());
-  EXPECT_EQ(a.dt(), b.dt());
-  EXPECT_EQ(a.bonds().broken_step(), b.bonds().broken_step());
-  EXPECT_TRUE(same_bits(a.particles().position, b.particles().position));
-  EXPECT_TRUE(same_bits(a.particles().velocity, b.particles().velocity));
+  test::expect_lockstep(a, b);
   EXPECT_TRUE(same_bits(a.particles().force, b.particles().force));
   // A state of velocity Verlet has no slow force: restoring it under K > 1 is refused by name.
   Simulation verlet(test::config_with(test::coarse({"plates.speed=4", "shell.break_ratio=1.03"})), test::kThreads);

@@ -15,6 +15,7 @@
 #include "io/checkpoint.hpp"
 #include "io/hdf5_file.hpp"
 #include "io/run_file_layout.hpp"
+#include "lockstep.hpp"
 #include "simulation/simulation.hpp"
 #include "test_support.hpp"
 
@@ -66,26 +67,28 @@ void expect_same_bits(const std::vector<char>& a, const std::vector<char>& b, co
   EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size()), 0) << what << " differs";
 }
 
-}  // namespace
-
-TEST(Restart, AfterACrashReachesTheUninterruptedStateBitForBit) {
-  const fs::path ref = fresh_dir("capsim_restart_ref"), cut = fresh_dir("capsim_restart_cut");
-  const fs::path err = fs::path(testing::TempDir()) / "capsim_restart.err";
-  ASSERT_EQ(run_capsim("run " + kScene + " -o " + ref.string(), err), 0) << slurp(err);
+// Runs SCENE once whole (REF) and once killed after step 200 then restarted from its last checkpoint
+// (CUT); returns that checkpoint.
+Checkpoint crash_and_restart(const std::string& scene, const fs::path& ref, const fs::path& cut, const fs::path& err) {
+  EXPECT_EQ(run_capsim("run " + scene + " -o " + ref.string(), err), 0) << slurp(err);
   // Dies after step 200 without closing anything; the last checkpoint is older.
-  ASSERT_EQ(run_capsim("run " + kScene + " -o " + cut.string() + " --crash-after-steps 200", err), 137);
-  const Checkpoint ckpt = read_checkpoint(cut / kCheckpointFile);
+  EXPECT_EQ(run_capsim("run " + scene + " -o " + cut.string() + " --crash-after-steps 200", err), 137);
+  Checkpoint ckpt = read_checkpoint(cut / kCheckpointFile);
   EXPECT_GT(ckpt.state.step, 1);
   EXPECT_LT(ckpt.state.step, 200);
-  ASSERT_EQ(run_capsim("run --restart " + cut.string(), err), 0) << slurp(err);
+  EXPECT_EQ(run_capsim("run --restart " + cut.string(), err), 0) << slurp(err);
+  return ckpt;
+}
 
+// The restarted run's record is the uninterrupted one's bit for bit: the final state, the broken
+// bonds, every frame and observable row (those before the checkpoint kept once, those after it
+// written again) and observables.csv; and bonds broke, so the window is not trivial.
+void expect_same_record(const fs::path& ref, const fs::path& cut) {
   const fs::path a = ref / "run.h5", b = cut / "run.h5";
   for (const char* el : {layout::kPosition, layout::kVelocity, layout::kDensity, layout::kActive})
     expect_same_bits(last_frame(a, el), last_frame(b, el), std::string("final ") + el);
   expect_same_bits(raw(a, layout::kBondBreakStep), raw(b, layout::kBondBreakStep), "bond break steps");
   expect_same_bits(raw(a, layout::kBondBreakTime), raw(b, layout::kBondBreakTime), "bond break times");
-  // The whole record, not only the end: frames and observable rows before
-  // the checkpoint are kept once, those after it are written again.
   expect_same_bits(raw(a, std::string(layout::kPosition) + "/step"), raw(b, std::string(layout::kPosition) + "/step"),
                    "frame steps");
   expect_same_bits(raw(a, std::string(layout::kPosition) + "/value"), raw(b, std::string(layout::kPosition) + "/value"),
@@ -93,17 +96,26 @@ TEST(Restart, AfterACrashReachesTheUninterruptedStateBitForBit) {
   expect_same_bits(raw(a, std::string(layout::kObservables) + "/plate_force/value"),
                    raw(b, std::string(layout::kObservables) + "/plate_force/value"), "plate force rows");
   EXPECT_EQ(slurp(ref / "observables.csv"), slurp(cut / "observables.csv"));
+  EXPECT_GT(nlohmann::json::parse(slurp(ref / "summary.json"))["bonds_broken"].get<long>(), 0);
+}
+
+}  // namespace
+
+TEST(Restart, AfterACrashReachesTheUninterruptedStateBitForBit) {
+  const fs::path ref = fresh_dir("capsim_restart_ref"), cut = fresh_dir("capsim_restart_cut");
+  const fs::path err = fs::path(testing::TempDir()) / "capsim_restart.err";
+  const Checkpoint ckpt = crash_and_restart(kScene, ref, cut, err);
+  expect_same_record(ref, cut);
 
   const auto ja = nlohmann::json::parse(slurp(ref / "summary.json"));
   const auto jb = nlohmann::json::parse(slurp(cut / "summary.json"));
-  EXPECT_GT(ja["bonds_broken"].get<long>(), 0);  // not a trivial window
   for (const char* key : {"status", "steps", "peak_force_N", "displacement_at_peak", "first_break_step", "bonds_broken",
                           "fluid_released_fraction", "final_displacement", "dt_min_s", "dt_max_s", "neighbor_builds",
                           "rupture_displacement"})
     EXPECT_EQ(ja[key], jb[key]) << key;
   EXPECT_EQ(ja["restarts"].get<int>(), 0);
   EXPECT_EQ(jb["restarts"].get<int>(), 1);
-  h5::Handle f = h5::open_file_readonly(b.string());
+  h5::Handle f = h5::open_file_readonly((cut / "run.h5").string());
   h5::Handle params = h5::open_group(f.id(), layout::kParameters);
   EXPECT_EQ(h5::read_int_attribute(params.id(), "last_restart_step"), ckpt.state.step);
 }
@@ -111,28 +123,12 @@ TEST(Restart, AfterACrashReachesTheUninterruptedStateBitForBit) {
 TEST(Restart, UnderRespaAfterACrashReachesTheUninterruptedStateBitForBit) {
   // integrator.respa = 3: checkpoints are written between outer steps and hold the slow class's
   // force apart (simulation/respa_step.cpp); the crash comes at the first outer step past step 200.
-  const std::string scene = kScene + " --set integrator.respa=3";
   const fs::path ref = fresh_dir("capsim_restart_respa_ref"), cut = fresh_dir("capsim_restart_respa_cut");
   const fs::path err = fs::path(testing::TempDir()) / "capsim_restart_respa.err";
-  ASSERT_EQ(run_capsim("run " + scene + " -o " + ref.string(), err), 0) << slurp(err);
-  ASSERT_EQ(run_capsim("run " + scene + " -o " + cut.string() + " --crash-after-steps 200", err), 137);
-  const Checkpoint ckpt = read_checkpoint(cut / kCheckpointFile);
-  EXPECT_GT(ckpt.state.step, 1);
-  EXPECT_LT(ckpt.state.step, 200);
+  const Checkpoint ckpt = crash_and_restart(kScene + " --set integrator.respa=3", ref, cut, err);
   EXPECT_EQ(ckpt.state.step % 3, 0) << "a checkpoint inside an outer step";
   EXPECT_EQ(ckpt.state.slow_force.size(), ckpt.state.force.size());
-  ASSERT_EQ(run_capsim("run --restart " + cut.string(), err), 0) << slurp(err);
-  const fs::path a = ref / "run.h5", b = cut / "run.h5";
-  for (const char* el : {layout::kPosition, layout::kVelocity, layout::kDensity, layout::kActive})
-    expect_same_bits(last_frame(a, el), last_frame(b, el), std::string("final ") + el);
-  expect_same_bits(raw(a, layout::kBondBreakStep), raw(b, layout::kBondBreakStep), "bond break steps");
-  expect_same_bits(raw(a, std::string(layout::kPosition) + "/value"), raw(b, std::string(layout::kPosition) + "/value"),
-                   "all frames");
-  expect_same_bits(raw(a, std::string(layout::kObservables) + "/plate_force/value"),
-                   raw(b, std::string(layout::kObservables) + "/plate_force/value"), "plate force rows");
-  EXPECT_EQ(slurp(ref / "observables.csv"), slurp(cut / "observables.csv"));
-  const auto ja = nlohmann::json::parse(slurp(ref / "summary.json"));
-  EXPECT_GT(ja["bonds_broken"].get<long>(), 0);  // not a trivial window
+  expect_same_record(ref, cut);
 }
 
 TEST(Restart, SaveAndRestoreInMemoryContinueIdentically) {
@@ -148,16 +144,8 @@ TEST(Restart, SaveAndRestoreInMemoryContinueIdentically) {
     b.step();
   }
   ASSERT_GT(a.bonds().broken_count(), 0u);
-  EXPECT_EQ(a.step_count(), b.step_count());
-  EXPECT_EQ(a.time(), b.time());
-  EXPECT_EQ(a.dt(), b.dt());
+  test::expect_lockstep(a, b);
   EXPECT_EQ(a.neighbors().builds(), b.neighbors().builds());
-  EXPECT_EQ(a.bonds().broken_step(), b.bonds().broken_step());
-  const auto& pa = a.particles();
-  const auto& pb = b.particles();
-  ASSERT_EQ(pa.size(), pb.size());
-  EXPECT_EQ(std::memcmp(pa.position.data(), pb.position.data(), pa.size() * sizeof(Vec3)), 0);
-  EXPECT_EQ(std::memcmp(pa.velocity.data(), pb.velocity.data(), pa.size() * sizeof(Vec3)), 0);
 }
 
 TEST(Restart, RefusesADirectoryWithoutACheckpoint) {
